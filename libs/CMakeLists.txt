@@ -1,0 +1,3 @@
+add_subdirectory(spatial)
+add_subdirectory(model)
+add_subdirectory(cmtm)

@@ -1,0 +1,9 @@
+motid_add_library(cmtm
+  SOURCES src/data.cc src/inverse_dynamics.cc src/kinematics.cc
+  PUBLIC_DEPS motid::model)
+
+if(MOTID_BUILD_TESTS)
+  motid_add_test(cmtm_test
+    SOURCES tests/kinematics_test.cc tests/inverse_dynamics_test.cc
+    DEPS motid::cmtm motid::test_support)
+endif()

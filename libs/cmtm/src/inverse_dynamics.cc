@@ -1,0 +1,36 @@
+#include "motid/cmtm/inverse_dynamics.h"
+
+#include "kinematic_pass.h"
+#include "motid/spatial/inertia.h"
+
+namespace motid {
+
+const VectorX& ComputeInverseDynamics(const Model& model, const Eigen::Ref<const VectorX>& q,
+                                      const Eigen::Ref<const VectorX>& qd,
+                                      const Eigen::Ref<const VectorX>& qdd, Data* data) {
+  assert(q.size() == model.nv() && qd.size() == model.nv() && qdd.size() == model.nv());
+  Vector6 vdot0 = Vector6::Zero();
+  vdot0.head<3>() = -model.gravity();
+  internal::ForwardPass<false>(model, q.data(), qd.data(), qdd.data(), vdot0, data);
+  data->gravity_in_vdot = true;
+  const int n = model.num_links();
+  for (int i = 0; i < n; ++i) {
+    data->f[i] = RigidBodyForce(model.link(i).inertia, data->v[i], data->vdot[i]);  // Eq. 13
+    data->f_joint[i] = data->f[i];
+  }
+  for (int i = n - 1; i >= 0; --i) {
+    const Link& L = model.link(i);
+    internal::ApplyKTranspose(model, i, data->f_joint[i], data->tau.data() + L.idx_v);  // Eq. 39
+    if (L.parent >= 0) data->f_joint[L.parent] += data->pose_rel[i].ActForce(data->f_joint[i]);  // Eq. 38
+  }
+  return data->tau;
+}
+
+double ComputeKineticEnergy(const Model& model, const Data& data) {
+  double e = 0.0;
+  for (int i = 0; i < model.num_links(); ++i)
+    e += 0.5 * data.v[i].dot(model.link(i).inertia * data.v[i]);
+  return e;
+}
+
+}  // namespace motid

@@ -1,0 +1,146 @@
+#include "motid/model/joint.h"
+
+#include <cmath>
+
+#include "motid/spatial/skew.h"
+#include "motid/spatial/so3.h"
+
+namespace motid {
+
+namespace {
+using CMap3 = Eigen::Map<const Vector3>;
+using Map3 = Eigen::Map<Vector3>;
+
+// exp(theta [a x]) for a unit axis a.
+Matrix3 AxisRotation(const Vector3& a, double theta) {
+  const double s = std::sin(theta), c = std::cos(theta), t = 1.0 - c;
+  Matrix3 R;
+  R << t * a.x() * a.x() + c, t * a.x() * a.y() - s * a.z(), t * a.x() * a.z() + s * a.y(),
+      t * a.x() * a.y() + s * a.z(), t * a.y() * a.y() + c, t * a.y() * a.z() - s * a.x(),
+      t * a.x() * a.z() - s * a.y(), t * a.y() * a.z() + s * a.x(), t * a.z() * a.z() + c;
+  return R;
+}
+}  // namespace
+
+std::string_view JointTypeName(JointType type) {
+  switch (type) {
+    case JointType::kFixed: return "fixed";
+    case JointType::kRevolute: return "revolute";
+    case JointType::kPrismatic: return "prismatic";
+    case JointType::kSpherical: return "spherical";
+    case JointType::kFree: return "free";
+  }
+  return "unknown";
+}
+
+int JointDof(const Joint& joint) {
+  constexpr int kDof[] = {0, 1, 1, 3, 6};
+  return kDof[joint.index()];
+}
+
+MotionSubspace JointMotionSubspace(const Joint& joint) {
+  MotionSubspace K(6, JointDof(joint));
+  K.setZero();
+  switch (TypeOf(joint)) {
+    case JointType::kFixed: break;
+    case JointType::kRevolute: K.block<3, 1>(3, 0) = std::get<RevoluteJoint>(joint).axis; break;
+    case JointType::kPrismatic: K.block<3, 1>(0, 0) = std::get<PrismaticJoint>(joint).axis; break;
+    case JointType::kSpherical: K.block<3, 3>(3, 0).setIdentity(); break;
+    case JointType::kFree: K.setIdentity(); break;
+  }
+  return K;
+}
+
+Transform JointTransform(const Joint& joint, const double* q) {
+  switch (TypeOf(joint)) {
+    case JointType::kFixed: return Transform();
+    case JointType::kRevolute:
+      return Transform(AxisRotation(std::get<RevoluteJoint>(joint).axis, q[0]), Vector3::Zero());
+    case JointType::kPrismatic:
+      return Transform(Matrix3::Identity(), q[0] * std::get<PrismaticJoint>(joint).axis);
+    case JointType::kSpherical: return Transform(ExpSO3(CMap3(q)), Vector3::Zero());
+    case JointType::kFree: return Transform(ExpSO3(CMap3(q + 3)), CMap3(q));
+  }
+  return Transform();
+}
+
+void ComputeJointVelocity(const Joint& joint, const double* q, const double* qd, const double* qdd,
+                          double* psi, double* psidot) {
+  switch (TypeOf(joint)) {
+    case JointType::kFixed: return;
+    case JointType::kRevolute:
+    case JointType::kPrismatic:
+      psi[0] = qd[0];
+      psidot[0] = qdd[0];
+      return;
+    case JointType::kSpherical: {
+      Matrix3 Jr, Jdot;
+      ComputeRightJacobianAndRate(CMap3(q), CMap3(qd), &Jr, &Jdot);
+      Map3{psi} = Jr * CMap3(qd);
+      Map3{psidot} = Jr * CMap3(qdd) + Jdot * CMap3(qd);
+      return;
+    }
+    case JointType::kFree: {
+      Matrix3 Jr, Jdot;
+      ComputeRightJacobianAndRate(CMap3(q + 3), CMap3(qd + 3), &Jr, &Jdot);
+      const Matrix3 Rt = ExpSO3(CMap3(q + 3)).transpose();
+      const Vector3 u = Rt * CMap3(qd);
+      const Vector3 w = Jr * CMap3(qd + 3);
+      Map3{psi} = u;
+      Map3{psi + 3} = w;
+      Map3{psidot} = Rt * CMap3(qdd) - w.cross(u);
+      Map3{psidot + 3} = Jr * CMap3(qdd + 3) + Jdot * CMap3(qd + 3);
+      return;
+    }
+  }
+}
+
+void ComputeCoordinateMap(const Joint& joint, const double* q, const double* qd, const double* qdd,
+                          CoordinateMap* Q) {
+  const int n = JointDof(joint);
+  Q->setZero(3 * n, 3 * n);
+  switch (TypeOf(joint)) {
+    case JointType::kFixed: return;
+    case JointType::kRevolute:
+    case JointType::kPrismatic: Q->setIdentity(3, 3); return;
+    case JointType::kSpherical: {
+      const So3Derivatives d = ComputeSo3Derivatives(CMap3(q), CMap3(qd), CMap3(qdd));
+      Q->block<3, 3>(0, 0) = d.Jr;
+      Q->block<3, 3>(3, 0) = d.W_qd;
+      Q->block<3, 3>(3, 3) = d.Jr;
+      Q->block<3, 3>(6, 0) = d.W_qdd + d.Z_qd;
+      Q->block<3, 3>(6, 3) = d.W_qd + d.Jdot;
+      Q->block<3, 3>(6, 6) = d.Jr;
+      return;
+    }
+    case JointType::kFree: {
+      // Column blocks: [dt, dr | dtd, drd | dtdd, drdd]; rows: [dtheta | dpsi | dpsidot], each
+      // [linear; angular].
+      const So3Derivatives d = ComputeSo3Derivatives(CMap3(q + 3), CMap3(qd + 3), CMap3(qdd + 3));
+      const Matrix3 Rt = ExpSO3(CMap3(q + 3)).transpose();
+      const Vector3 u = Rt * CMap3(qd);    // linear body velocity
+      const Vector3 a = Rt * CMap3(qdd);
+      const Vector3 w = d.Jr * CMap3(qd + 3);
+      const Matrix3 ux = Skew(u), wx = Skew(w);
+      // dtheta
+      Q->block<3, 3>(0, 0) = Rt;
+      Q->block<3, 3>(3, 3) = d.Jr;
+      // dpsi: lin = R^T td, ang = J_r rd
+      Q->block<3, 3>(6, 3) = ux * d.Jr;
+      Q->block<3, 3>(6, 6) = Rt;
+      Q->block<3, 3>(9, 3) = d.W_qd;
+      Q->block<3, 3>(9, 9) = d.Jr;
+      // dpsidot: lin = R^T tdd - w x u, ang = J_r rdd + Jdot rd
+      Q->block<3, 3>(12, 3) = Skew(a) * d.Jr + ux * d.W_qd - wx * ux * d.Jr;
+      Q->block<3, 3>(12, 6) = -wx * Rt;
+      Q->block<3, 3>(12, 9) = ux * d.Jr;
+      Q->block<3, 3>(12, 12) = Rt;
+      Q->block<3, 3>(15, 3) = d.W_qdd + d.Z_qd;
+      Q->block<3, 3>(15, 9) = d.W_qd + d.Jdot;
+      Q->block<3, 3>(15, 15) = d.Jr;
+      return;
+    }
+  }
+}
+
+}  // namespace motid
