@@ -7,3 +7,11 @@ if(MOTID_BUILD_TESTS)
     SOURCES tests/kinematics_test.cc tests/inverse_dynamics_test.cc
     DEPS motid::cmtm motid::test_support)
 endif()
+if(MOTID_BUILD_TESTS)
+  motid_add_test(cmtm_kdl_test SOURCES tests/kdl_test.cc
+    DEPS motid::cmtm motid::test_support motid::kdl_support)
+endif()
+if(MOTID_BUILD_BENCHMARKS AND MOTID_BUILD_TESTS)
+  motid_add_benchmark(dynamics_benchmark SOURCES benchmarks/dynamics_benchmark.cc
+    DEPS motid::cmtm motid::test_support motid::kdl_support)
+endif()

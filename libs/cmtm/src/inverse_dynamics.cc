@@ -11,17 +11,13 @@ const VectorX& ComputeInverseDynamics(const Model& model, const Eigen::Ref<const
   assert(q.size() == model.nv() && qd.size() == model.nv() && qdd.size() == model.nv());
   Vector6 vdot0 = Vector6::Zero();
   vdot0.head<3>() = -model.gravity();
-  internal::ForwardPass<false>(model, q.data(), qd.data(), qdd.data(), vdot0, data);
+  internal::ForwardPass<false, true>(model, q.data(), qd.data(), qdd.data(), vdot0, data);
   data->gravity_in_vdot = true;
-  const int n = model.num_links();
-  for (int i = 0; i < n; ++i) {
-    data->f[i] = RigidBodyForce(model.link(i).inertia, data->v[i], data->vdot[i]);  // Eq. 13
-    data->f_joint[i] = data->f[i];
-  }
-  for (int i = n - 1; i >= 0; --i) {
-    const Link& L = model.link(i);
-    internal::ApplyKTranspose(model, i, data->f_joint[i], data->tau.data() + L.idx_v);  // Eq. 39
-    if (L.parent >= 0) data->f_joint[L.parent] += data->pose_rel[i].ActForce(data->f_joint[i]);  // Eq. 38
+  for (int i = model.num_links() - 1; i >= 0; --i) {
+    const Vector6& fj = data->f_joint[i];
+    internal::ApplyKTranspose(model, i, fj, data->tau.data() + model.link(i).idx_v);  // Eq. 39
+    const int p = model.parent(i);
+    if (p >= 0) data->f_joint[p] += data->pose_rel[i].ActForce(fj);  // Eq. 38
   }
   return data->tau;
 }

@@ -8,7 +8,7 @@ void ComputeForwardKinematics(const Model& model, const Eigen::Ref<const VectorX
   assert(q.size() == model.nv());
   for (int i = 0; i < model.num_links(); ++i) {
     const Link& L = model.link(i);
-    data->pose_rel[i] = internal::RelativePose(L, q.data() + L.idx_v);
+    internal::RelativePose(model, i, q.data() + L.idx_v, &data->pose_rel[i]);
     data->pose[i] = L.parent < 0 ? data->pose_rel[i] : data->pose[L.parent] * data->pose_rel[i];
   }
 }
@@ -17,7 +17,7 @@ void ComputeForwardKinematics(const Model& model, const Eigen::Ref<const VectorX
                               const Eigen::Ref<const VectorX>& qd,
                               const Eigen::Ref<const VectorX>& qdd, Data* data) {
   assert(q.size() == model.nv() && qd.size() == model.nv() && qdd.size() == model.nv());
-  internal::ForwardPass<true>(model, q.data(), qd.data(), qdd.data(), Vector6::Zero(), data);
+  internal::ForwardPass<true, false>(model, q.data(), qd.data(), qdd.data(), Vector6::Zero(), data);
   data->gravity_in_vdot = false;
 }
 
@@ -28,7 +28,7 @@ void ComputeForwardKinematicsByCmtm(const Model& model, const Eigen::Ref<const V
   for (int i = 0; i < model.num_links(); ++i) {
     const Link& L = model.link(i);
     const int iv = L.idx_v;
-    data->pose_rel[i] = internal::RelativePose(L, q.data() + iv);
+    internal::RelativePose(model, i, q.data() + iv, &data->pose_rel[i]);
     ComputeJointVelocity(L.joint, q.data() + iv, qd.data() + iv, qdd.data() + iv,
                          data->psi.data() + iv, data->psidot.data() + iv);
     data->v_rel[i] = internal::ApplyK(model, i, data->psi.data() + iv);

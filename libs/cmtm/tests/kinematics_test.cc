@@ -1,5 +1,5 @@
-// Forward kinematics: CMTM chain product (Eqs. 40-43) against the recursions (Eqs. 46, 48), and both
-// against finite-difference time derivatives of the poses along smooth joint trajectories.
+// Forward kinematics: CMTM chain product (Eqs. 40-43) against the recursions (Eqs. 46, 48), and
+// both against finite-difference time derivatives of the poses along smooth joint trajectories.
 #include <gtest/gtest.h>
 
 #include "motid/cmtm/kinematics.h"

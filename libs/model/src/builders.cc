@@ -44,16 +44,16 @@ Model MakeSerialRevoluteChain(int n, std::uint64_t seed) {
   for (int i = 0; i < n; ++i) {
     if (seed == 0) {
       const Vector3 axes[3] = {Vector3::UnitZ(), Vector3::UnitY(), Vector3::UnitX()};
-      b.AddLink("link" + std::to_string(i + 1), i - 1, RevoluteJoint{axes[i % 3]},
-                Transform(Matrix3::Identity(), Vector3(0, 0, i == 0 ? 0.0 : 0.1)),
-                SpatialInertia(1.0, Vector3(0.02, 0.01, 0.05),
-                               Vector3(0.004, 0.005, 0.002).asDiagonal()),
-                "joint" + std::to_string(i + 1));
+      b.AddLink(
+          "link" + std::to_string(i + 1), i - 1, RevoluteJoint{axes[i % 3]},
+          Transform(Matrix3::Identity(), Vector3(0, 0, i == 0 ? 0.0 : 0.1)),
+          SpatialInertia(1.0, Vector3(0.02, 0.01, 0.05), Vector3(0.004, 0.005, 0.002).asDiagonal()),
+          "joint" + std::to_string(i + 1));
     } else {
       std::uniform_real_distribution<double> u(-0.2, 0.2);
       b.AddLink("link" + std::to_string(i + 1), i - 1, RevoluteJoint{RandomUnit(rng)},
-                Transform(RandomRotation(rng), Vector3(u(rng), u(rng), u(rng))),
-                RandomInertia(rng), "joint" + std::to_string(i + 1));
+                Transform(RandomRotation(rng), Vector3(u(rng), u(rng), u(rng))), RandomInertia(rng),
+                "joint" + std::to_string(i + 1));
     }
   }
   return b.Finalize();
@@ -93,10 +93,18 @@ Model MakeRandomTree(int num_links, std::uint64_t seed, const RandomTreeOptions&
       if (o.allow_fixed) kinds.push_back(0);
       const int kind = kinds[std::uniform_int_distribution<int>(0, kinds.size() - 1)(rng)];
       switch (kind) {
-        case 0: joint = FixedJoint{}; break;
-        case 1: joint = RevoluteJoint{RandomUnit(rng)}; break;
-        case 2: joint = PrismaticJoint{RandomUnit(rng)}; break;
-        default: joint = SphericalJoint{}; break;
+        case 0:
+          joint = FixedJoint{};
+          break;
+        case 1:
+          joint = RevoluteJoint{RandomUnit(rng)};
+          break;
+        case 2:
+          joint = PrismaticJoint{RandomUnit(rng)};
+          break;
+        default:
+          joint = SphericalJoint{};
+          break;
       }
     }
     b.AddLink("link" + std::to_string(i), parent, joint,
@@ -128,7 +136,8 @@ Model MakeHumanoid() {
     }
     return p;
   };
-  const Vector3 X = Vector3::UnitX(), Y = Vector3::UnitY(), Z = Vector3::UnitZ(), O = Vector3::Zero();
+  const Vector3 X = Vector3::UnitX(), Y = Vector3::UnitY(), Z = Vector3::UnitZ(),
+                O = Vector3::Zero();
   const SpatialInertia small(0.5, O, Vector3(1e-3, 1e-3, 1e-3).asDiagonal());
   const int pelvis = b.AddLink("pelvis", -1, FreeJoint{}, Transform(I3, Vector3(0, 0, 0.95)),
                                box(10.0, 0.2, 0.3, 0.15, O), "root");
@@ -142,9 +151,9 @@ Model MakeHumanoid() {
            {Y, Vector3(0, 0, -0.4), small},
            {X, O, box(1.0, 0.2, 0.08, 0.05, Vector3(0.05, 0, -0.05))}});
   }
-  const int torso = chain(pelvis, "torso",
-                          {{Y, Vector3(0, 0, 0.1), small},
-                           {Z, O, box(20.0, 0.2, 0.35, 0.45, Vector3(0, 0, 0.25))}});
+  const int torso = chain(
+      pelvis, "torso",
+      {{Y, Vector3(0, 0, 0.1), small}, {Z, O, box(20.0, 0.2, 0.35, 0.45, Vector3(0, 0, 0.25))}});
   for (int side = 0; side < 2; ++side) {
     const double s = side == 0 ? 1.0 : -1.0;
     chain(torso, side == 0 ? "left_arm" : "right_arm",
@@ -156,7 +165,8 @@ Model MakeHumanoid() {
            {Y, O, small},
            {X, O, box(0.4, 0.05, 0.08, 0.15, Vector3(0, 0, -0.07))}});
   }
-  chain(torso, "head", {{Z, Vector3(0, 0, 0.5), small}, {Y, O, box(4.0, 0.18, 0.16, 0.22, Vector3(0, 0, 0.12))}});
+  chain(torso, "head",
+        {{Z, Vector3(0, 0, 0.5), small}, {Y, O, box(4.0, 0.18, 0.16, 0.22, Vector3(0, 0, 0.12))}});
   return b.Finalize();
 }
 

@@ -24,11 +24,16 @@ Matrix3 AxisRotation(const Vector3& a, double theta) {
 
 std::string_view JointTypeName(JointType type) {
   switch (type) {
-    case JointType::kFixed: return "fixed";
-    case JointType::kRevolute: return "revolute";
-    case JointType::kPrismatic: return "prismatic";
-    case JointType::kSpherical: return "spherical";
-    case JointType::kFree: return "free";
+    case JointType::kFixed:
+      return "fixed";
+    case JointType::kRevolute:
+      return "revolute";
+    case JointType::kPrismatic:
+      return "prismatic";
+    case JointType::kSpherical:
+      return "spherical";
+    case JointType::kFree:
+      return "free";
   }
   return "unknown";
 }
@@ -42,24 +47,36 @@ MotionSubspace JointMotionSubspace(const Joint& joint) {
   MotionSubspace K(6, JointDof(joint));
   K.setZero();
   switch (TypeOf(joint)) {
-    case JointType::kFixed: break;
-    case JointType::kRevolute: K.block<3, 1>(3, 0) = std::get<RevoluteJoint>(joint).axis; break;
-    case JointType::kPrismatic: K.block<3, 1>(0, 0) = std::get<PrismaticJoint>(joint).axis; break;
-    case JointType::kSpherical: K.block<3, 3>(3, 0).setIdentity(); break;
-    case JointType::kFree: K.setIdentity(); break;
+    case JointType::kFixed:
+      break;
+    case JointType::kRevolute:
+      K.block<3, 1>(3, 0) = std::get<RevoluteJoint>(joint).axis;
+      break;
+    case JointType::kPrismatic:
+      K.block<3, 1>(0, 0) = std::get<PrismaticJoint>(joint).axis;
+      break;
+    case JointType::kSpherical:
+      K.block<3, 3>(3, 0).setIdentity();
+      break;
+    case JointType::kFree:
+      K.setIdentity();
+      break;
   }
   return K;
 }
 
 Transform JointTransform(const Joint& joint, const double* q) {
   switch (TypeOf(joint)) {
-    case JointType::kFixed: return Transform();
+    case JointType::kFixed:
+      return Transform();
     case JointType::kRevolute:
       return Transform(AxisRotation(std::get<RevoluteJoint>(joint).axis, q[0]), Vector3::Zero());
     case JointType::kPrismatic:
       return Transform(Matrix3::Identity(), q[0] * std::get<PrismaticJoint>(joint).axis);
-    case JointType::kSpherical: return Transform(ExpSO3(CMap3(q)), Vector3::Zero());
-    case JointType::kFree: return Transform(ExpSO3(CMap3(q + 3)), CMap3(q));
+    case JointType::kSpherical:
+      return Transform(ExpSO3(CMap3(q)), Vector3::Zero());
+    case JointType::kFree:
+      return Transform(ExpSO3(CMap3(q + 3)), CMap3(q));
   }
   return Transform();
 }
@@ -67,7 +84,8 @@ Transform JointTransform(const Joint& joint, const double* q) {
 void ComputeJointVelocity(const Joint& joint, const double* q, const double* qd, const double* qdd,
                           double* psi, double* psidot) {
   switch (TypeOf(joint)) {
-    case JointType::kFixed: return;
+    case JointType::kFixed:
+      return;
     case JointType::kRevolute:
     case JointType::kPrismatic:
       psi[0] = qd[0];
@@ -100,9 +118,12 @@ void ComputeCoordinateMap(const Joint& joint, const double* q, const double* qd,
   const int n = JointDof(joint);
   Q->setZero(3 * n, 3 * n);
   switch (TypeOf(joint)) {
-    case JointType::kFixed: return;
+    case JointType::kFixed:
+      return;
     case JointType::kRevolute:
-    case JointType::kPrismatic: Q->setIdentity(3, 3); return;
+    case JointType::kPrismatic:
+      Q->setIdentity(3, 3);
+      return;
     case JointType::kSpherical: {
       const So3Derivatives d = ComputeSo3Derivatives(CMap3(q), CMap3(qd), CMap3(qdd));
       Q->block<3, 3>(0, 0) = d.Jr;
@@ -118,7 +139,7 @@ void ComputeCoordinateMap(const Joint& joint, const double* q, const double* qd,
       // [linear; angular].
       const So3Derivatives d = ComputeSo3Derivatives(CMap3(q + 3), CMap3(qd + 3), CMap3(qdd + 3));
       const Matrix3 Rt = ExpSO3(CMap3(q + 3)).transpose();
-      const Vector3 u = Rt * CMap3(qd);    // linear body velocity
+      const Vector3 u = Rt * CMap3(qd);  // linear body velocity
       const Vector3 a = Rt * CMap3(qdd);
       const Vector3 w = d.Jr * CMap3(qd + 3);
       const Matrix3 ux = Skew(u), wx = Skew(w);

@@ -6,6 +6,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "motid/model/error.h"
+#include "motid/spatial/skew.h"
 
 namespace motid {
 
@@ -50,7 +51,8 @@ int ModelBuilder::AddLink(std::string name, int parent, const Joint& joint,
   link.inertia = inertia;
   auto normalise = [&](Vector3& a) {
     const double n = a.norm();
-    if (!(n > 1e-12) || !std::isfinite(n)) throw Error(where + ": joint axis is zero or not finite");
+    if (!(n > 1e-12) || !std::isfinite(n))
+      throw Error(where + ": joint axis is zero or not finite");
     a /= n;
   };
   if (auto* r = std::get_if<RevoluteJoint>(&link.joint)) normalise(r->axis);
@@ -111,6 +113,19 @@ Model ModelBuilder::Finalize() const {
     nv += l.nv;
     m.K_.push_back(JointMotionSubspace(l.joint));
     m.M_.push_back(I.Matrix());
+    m.joint_types_.push_back(TypeOf(l.joint));
+    Vector3 axis = Vector3::Zero();
+    Model::RevoluteTerms terms;
+    if (const auto* r = std::get_if<RevoluteJoint>(&l.joint)) {
+      axis = r->axis;
+      terms.C0 = l.placement.R * axis * axis.transpose();
+      terms.C1 = l.placement.R - terms.C0;
+      terms.C2 = l.placement.R * Skew(axis);
+    } else if (const auto* pr = std::get_if<PrismaticJoint>(&l.joint)) {
+      axis = pr->axis;
+    }
+    m.joint_axes_.push_back(axis);
+    m.revolute_terms_.push_back(terms);
     for (int k = 0; k < l.nv; ++k) m.link_of_v_.push_back(i);
   }
   m.nv_ = nv;

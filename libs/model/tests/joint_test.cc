@@ -15,8 +15,8 @@ using testing::CentralDifference;
 using testing::MaxError;
 
 std::vector<Joint> AllJoints() {
-  return {RevoluteJoint{Vector3(1, 2, 3).normalized()}, PrismaticJoint{Vector3(-1, 0, 1).normalized()},
-          SphericalJoint{}, FreeJoint{}};
+  return {RevoluteJoint{Vector3(1, 2, 3).normalized()},
+          PrismaticJoint{Vector3(-1, 0, 1).normalized()}, SphericalJoint{}, FreeJoint{}};
 }
 
 // Coordinates at which maps are tested: random, at 0, small angles, near |q| = pi.
@@ -59,7 +59,8 @@ TEST(JointMaps, ThetaPsiPsidotAgainstFiniteDifferences) {
       // dtheta/dq: K dtheta = vee(A^-1 dA) (Eq. 36)
       const MatrixX dalpha_dq =
           CentralDifference([&](const VectorX& x) { return TangentOf(joint, q, x); }, q, 1e-6);
-      EXPECT_LT(MaxError(K * Q.topLeftCorner(n, n), dalpha_dq), 1e-8) << JointTypeName(TypeOf(joint));
+      EXPECT_LT(MaxError(K * Q.topLeftCorner(n, n), dalpha_dq), 1e-8)
+          << JointTypeName(TypeOf(joint));
 
       // psi = K^T vee(A^-1 dA/dt) along q(t) = q + t qd + t^2/2 qdd (Eq. 37), and psidot its rate
       auto psi_at = [&](double t) {
@@ -70,9 +71,9 @@ TEST(JointMaps, ThetaPsiPsidotAgainstFiniteDifferences) {
         return p;
       };
       const double h = 1e-6;
-      const VectorX twist_fd =
-          (TangentOf(joint, q, q + h * qd + 0.5 * h * h * qdd) -
-           TangentOf(joint, q, q - h * qd + 0.5 * h * h * qdd)) / (2 * h);
+      const VectorX twist_fd = (TangentOf(joint, q, q + h * qd + 0.5 * h * h * qdd) -
+                                TangentOf(joint, q, q - h * qd + 0.5 * h * h * qdd)) /
+                               (2 * h);
       EXPECT_LT(MaxError(K * psi, twist_fd), 1e-8) << JointTypeName(TypeOf(joint));
       EXPECT_LT(MaxError(psidot, (psi_at(h) - psi_at(-h)) / (2 * h)), 1e-7)
           << JointTypeName(TypeOf(joint));
@@ -87,8 +88,8 @@ TEST(JointMaps, ThetaPsiPsidotAgainstFiniteDifferences) {
         return out;
       };
       const MatrixX fd = CentralDifference(maps, x, 1e-6);
-      EXPECT_LT(MaxError(Q.bottomRows(2 * n), fd), 1e-8) << JointTypeName(TypeOf(joint))
-                                                        << " |q| = " << q.norm();
+      EXPECT_LT(MaxError(Q.bottomRows(2 * n), fd), 1e-8)
+          << JointTypeName(TypeOf(joint)) << " |q| = " << q.norm();
     }
   }
 }

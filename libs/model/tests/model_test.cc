@@ -37,8 +37,8 @@ TEST(ModelBuilder, RejectsBadInput) {
   EXPECT_THROW(b.AddLink("b", 5, RevoluteJoint{}, Transform(), kUnit), Error);
   EXPECT_THROW(b.AddLink("c", 0, RevoluteJoint{Vector3::Zero()}, Transform(), kUnit), Error);
   EXPECT_THROW(b.AddLink("d", "nope", RevoluteJoint{}, Transform(), kUnit), Error);
-  EXPECT_THROW(b.AddLink("e", 0, RevoluteJoint{}, Transform(Matrix3::Identity() * 2, Vector3::Zero()),
-                         kUnit),
+  EXPECT_THROW(b.AddLink("e", 0, RevoluteJoint{},
+                         Transform(Matrix3::Identity() * 2, Vector3::Zero()), kUnit),
                Error);
   ModelBuilder bad;
   bad.AddLink("x", -1, RevoluteJoint{}, Transform(),

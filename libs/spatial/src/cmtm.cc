@@ -11,9 +11,9 @@ Cmtm Cmtm::FromMotion(const Transform& A, const Vector6& v, const Vector6& vdot)
 }
 
 Cmtm Cmtm::operator*(const Cmtm& o) const {
-  return Cmtm(x1_ * o.x1_,                                   // Eq. 41
-              x1_ * o.x2_ + x2_ * o.x1_,                     // Eq. 42
-              x3_ * o.x1_ + x2_ * o.x2_ + x1_ * o.x3_);      // Eq. 43
+  return Cmtm(x1_ * o.x1_,                               // Eq. 41
+              x1_ * o.x2_ + x2_ * o.x1_,                 // Eq. 42
+              x3_ * o.x1_ + x2_ * o.x2_ + x1_ * o.x3_);  // Eq. 43
 }
 
 Cmtm Cmtm::Inverse() const {
@@ -37,9 +37,7 @@ Vector6 VeeMotion(const Matrix6& m) {
 }
 }  // namespace
 
-Vector6 Cmtm::velocity() const {
-  return VeeMotion(pose().Inverse().Matrix() * x2_);
-}
+Vector6 Cmtm::velocity() const { return VeeMotion(pose().Inverse().Matrix() * x2_); }
 
 Vector6 Cmtm::acceleration() const {
   const Matrix6 vx = MotionCross(velocity());

@@ -163,9 +163,9 @@ TEST(XiCross, BinaryOperationAxioms) {
     EXPECT_LT(br(x1, x1).norm(), 1e-14);
     EXPECT_LT((br(x1, x2) + br(x2, x1)).norm(), 1e-14);
     EXPECT_LT((br(x1, br(x2, x3)) + br(x2, br(x3, x1)) + br(x3, br(x1, x2))).norm(), 1e-12);
-    EXPECT_LT((XiCross(br(x1, x2)) - (XiCross(x1) * XiCross(x2) - XiCross(x2) * XiCross(x1)))
-                  .norm(),
-              1e-12);
+    EXPECT_LT(
+        (XiCross(br(x1, x2)) - (XiCross(x1) * XiCross(x2) - XiCross(x2) * XiCross(x1))).norm(),
+        1e-12);
   }
 }
 

@@ -91,9 +91,9 @@ TEST(ForceCross, Eq16Property) {
 SpatialInertia RandomInertia(std::mt19937_64& rng) {
   const Vector3 d = RandomVector3(rng).cwiseAbs() + Vector3::Constant(0.1);
   const Matrix3 Q = ExpSO3(RandomVector3(rng));
-  return SpatialInertia(1.0 + std::abs(RandomVector3(rng).x()), RandomVector3(rng),
-                        Q * Vector3(d.y() + d.z(), d.x() + d.z(), d.x() + d.y()).asDiagonal() *
-                            Q.transpose());
+  return SpatialInertia(
+      1.0 + std::abs(RandomVector3(rng).x()), RandomVector3(rng),
+      Q * Vector3(d.y() + d.z(), d.x() + d.z(), d.x() + d.y()).asDiagonal() * Q.transpose());
 }
 
 TEST(SpatialInertia, Eq11MatrixAndProducts) {
@@ -127,9 +127,9 @@ TEST(RigidBodyForce, Eq13MatchesMomentumRate) {
       A->R = R0 * ExpSO3(t * w1) * ExpSO3(t * t * w2);
       A->p = t * p1 + t * t * p2;
       const double h = 1e-6;
-      const Matrix3 Rdot =
-          (R0 * ExpSO3((t + h) * w1) * ExpSO3((t + h) * (t + h) * w2) -
-           R0 * ExpSO3((t - h) * w1) * ExpSO3((t - h) * (t - h) * w2)) / (2 * h);
+      const Matrix3 Rdot = (R0 * ExpSO3((t + h) * w1) * ExpSO3((t + h) * (t + h) * w2) -
+                            R0 * ExpSO3((t - h) * w1) * ExpSO3((t - h) * (t - h) * w2)) /
+                           (2 * h);
       *v << A->R.transpose() * (p1 + 2 * t * p2), Unskew(A->R.transpose() * Rdot);
     };
     const double t = 0.2, h = 1e-4;
@@ -140,7 +140,8 @@ TEST(RigidBodyForce, Eq13MatchesMomentumRate) {
     motion(t - h, &Am, &vm);
     const Vector6 vdot = (vp - vm) / (2 * h);
     const Vector6 hdot = (Ap.ActForce(I * vp) - Am.ActForce(I * vm)) / (2 * h);
-    EXPECT_LT((A.ActForce(RigidBodyForce(I, v, vdot)) - hdot).norm(), 1e-5 * std::max(1.0, hdot.norm()));
+    EXPECT_LT((A.ActForce(RigidBodyForce(I, v, vdot)) - hdot).norm(),
+              1e-5 * std::max(1.0, hdot.norm()));
   }
 }
 

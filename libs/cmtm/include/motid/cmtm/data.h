@@ -30,14 +30,14 @@ class Data {
   bool gravity_in_vdot = false;     ///< whether vdot holds the gravity offset of inverse dynamics
 
   // ---- dynamics (ComputeInverseDynamics) ----
-  std::vector<Vector6> f;           ///< f_i: inertial force of link i (Eq. 13), link frame
-  std::vector<Vector6> f_joint;     ///< f_i^{p(i)}: constraint force of joint i (Eq. 38), link frame
-  VectorX tau;                      ///< joint torques tau (Eq. 39), nv; for a free joint the
-                                    ///< 6-D wrench needed from outside, in the link frame
+  std::vector<Vector6> f;        ///< f_i: inertial force of link i (Eq. 13), link frame
+  std::vector<Vector6> f_joint;  ///< f_i^{p(i)}: constraint force of joint i (Eq. 38), link frame
+  VectorX tau;                   ///< joint torques tau (Eq. 39), nv; for a free joint the
+                                 ///< 6-D wrench needed from outside, in the link frame
 
   // ---- CMTM chain product (ComputeForwardKinematicsByCmtm) ----
-  std::vector<Cmtm> X;              ///< X_i (Eq. 40)
-  std::vector<Cmtm> X_rel;          ///< X_i^{p(i)}
+  std::vector<Cmtm> X;      ///< X_i (Eq. 40)
+  std::vector<Cmtm> X_rel;  ///< X_i^{p(i)}
 };
 
 }  // namespace motid

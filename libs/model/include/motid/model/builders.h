@@ -18,7 +18,7 @@ Model MakeSerialRevoluteChain(int n, std::uint64_t seed = 0);
 Model MakeSpherical5Arm();
 
 struct RandomTreeOptions {
-  bool free_base = false;       ///< root joint is a free joint
+  bool free_base = false;  ///< root joint is a free joint
   bool allow_spherical = true;
   bool allow_prismatic = true;
   bool allow_fixed = false;

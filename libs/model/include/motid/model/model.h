@@ -24,13 +24,13 @@ struct JointLimits {
 struct Link {
   std::string name;
   std::string joint_name;
-  int parent = -1;          ///< index of the parent link, -1 for the world
-  Joint joint;              ///< the joint between parent and this link
-  Transform placement;      ///< (p_i, R_i): joint frame in the parent frame, before the joint motion
-  SpatialInertia inertia;   ///< in the link frame
-  JointLimits limits;       ///< per coordinate of 1-DOF joints
-  int idx_v = 0;            ///< first index of this joint in q, qd, qdd, tau
-  int nv = 0;               ///< number of coordinates of the joint
+  int parent = -1;         ///< index of the parent link, -1 for the world
+  Joint joint;             ///< the joint between parent and this link
+  Transform placement;     ///< (p_i, R_i): joint frame in the parent frame, before the joint motion
+  SpatialInertia inertia;  ///< in the link frame
+  JointLimits limits;      ///< per coordinate of 1-DOF joints
+  int idx_v = 0;           ///< first index of this joint in q, qd, qdd, tau
+  int nv = 0;              ///< number of coordinates of the joint
 };
 
 /// A tree of links, ordered so that parent(i) < i. Constant after ModelBuilder::Finalize().
@@ -72,6 +72,17 @@ class Model {
   /// A copy with a new gravity vector.
   Model WithGravity(const Vector3& g) const;
 
+  /// Precomputed terms of a revolute joint's relative rotation
+  /// R_i exp(q [a x]) = C0 + cos(q) C1 + sin(q) C2 with C0 = R_i a a^T, C1 = R_i - C0,
+  /// C2 = R_i [a x] (used by the hot loops; zero for other joint types).
+  struct RevoluteTerms {
+    Matrix3 C0 = Matrix3::Zero(), C1 = Matrix3::Zero(), C2 = Matrix3::Zero();
+  };
+  const RevoluteTerms& revolute_terms(int i) const { return revolute_terms_[i]; }
+  /// The joint type of link i, and the axis of a revolute or prismatic joint (else zero).
+  JointType joint_type(int i) const { return joint_types_[i]; }
+  const Vector3& joint_axis(int i) const { return joint_axes_[i]; }
+
  private:
   friend class ModelBuilder;
   std::string name_;
@@ -80,6 +91,9 @@ class Model {
   std::vector<int> link_of_v_;
   std::vector<MotionSubspace> K_;
   std::vector<Matrix6> M_;
+  std::vector<RevoluteTerms> revolute_terms_;
+  std::vector<JointType> joint_types_;
+  std::vector<Vector3> joint_axes_;
   Vector3 gravity_ = Vector3(0.0, 0.0, -9.81);
   int nv_ = 0;
 };

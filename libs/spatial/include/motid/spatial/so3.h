@@ -27,11 +27,11 @@ Matrix3 RightJacobianSO3(const Vector3& q);
 ///  Jdot(q, u)   = sum_i dJ_r/dq_i u_i  (the time derivative of J_r along qd = u)
 ///  Z(q, u)      = d(Jdot(q, u) u)/dq with u held fixed.
 struct So3Derivatives {
-  Matrix3 Jr;      ///< J_r(q)
-  Matrix3 W_qd;    ///< W(q, qd)
-  Matrix3 W_qdd;   ///< W(q, qdd)
-  Matrix3 Jdot;    ///< Jdot(q, qd)
-  Matrix3 Z_qd;    ///< Z(q, qd)
+  Matrix3 Jr;     ///< J_r(q)
+  Matrix3 W_qd;   ///< W(q, qd)
+  Matrix3 W_qdd;  ///< W(q, qdd)
+  Matrix3 Jdot;   ///< Jdot(q, qd)
+  Matrix3 Z_qd;   ///< Z(q, qd)
 };
 
 /// J_r(q) and, along (qd, qdd), the matrices the coordinate map Q of a spherical joint needs.

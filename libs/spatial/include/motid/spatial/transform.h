@@ -18,7 +18,9 @@ struct Transform {
   static Transform Identity() { return Transform(); }
 
   /// Composition: (*this) * other == A(this) A(other).
-  Transform operator*(const Transform& other) const { return Transform(R * other.R, p + R * other.p); }
+  Transform operator*(const Transform& other) const {
+    return Transform(R * other.R, p + R * other.p);
+  }
 
   /// A^-1 = A(-R^T p, R^T).
   Transform Inverse() const {
