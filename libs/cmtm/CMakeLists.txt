@@ -1,5 +1,6 @@
 motid_add_library(cmtm
-  SOURCES src/data.cc src/inverse_dynamics.cc src/kinematics.cc
+  SOURCES src/data.cc src/inverse_dynamics.cc src/jacobian_terms.cc src/jacobians.cc
+          src/kinematics.cc src/classical_derivatives.cc
   PUBLIC_DEPS motid::model)
 
 if(MOTID_BUILD_TESTS)
@@ -14,4 +15,8 @@ endif()
 if(MOTID_BUILD_BENCHMARKS AND MOTID_BUILD_TESTS)
   motid_add_benchmark(dynamics_benchmark SOURCES benchmarks/dynamics_benchmark.cc
     DEPS motid::cmtm motid::test_support motid::kdl_support)
+endif()
+if(MOTID_BUILD_TESTS)
+  motid_add_test(cmtm_jacobians_test SOURCES tests/jacobians_test.cc
+    DEPS motid::cmtm motid::test_support motid::autodiff_support)
 endif()

@@ -16,6 +16,20 @@ Data::Data(const Model& model) {
   f_joint.assign(n, Vector6::Zero());
   tau = VectorX::Zero(model.nv());
   X.assign(n, Cmtm());
+  const int nv = model.nv();
+  V.assign(n, Vector6::Zero());
+  W.assign(n, Vector6::Zero());
+  SY = MatrixX::Zero(12, nv);
+  TU = MatrixX::Zero(12, nv);
+  M_world.assign(n, SpatialInertia());
+  Mc_world.assign(n, SpatialInertia());
+  Dc_world.assign(n, Matrix6::Zero());
+  f_joint_world.assign(n, Vector6::Zero());
+  BA = MatrixX::Zero(nv, 12);
+  F = MatrixX::Zero(6, 3 * nv);
+  Q.resize(n);
+  for (int i = 0; i < n; ++i) Q[i].setIdentity(3 * model.link(i).nv, 3 * model.link(i).nv);
+  mark.assign(n, 0);
   X_rel.assign(n, Cmtm());
 }
 

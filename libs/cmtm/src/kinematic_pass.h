@@ -131,4 +131,22 @@ void ForwardPass(const Model& model, const double* q, const double* qd, const do
   }
 }
 
+/// Backward pass of inverse dynamics after ForwardPass<*, true>: joint constraint forces (Eq. 38)
+/// and torques (Eq. 39).
+inline void BackwardForcePass(const Model& model, Data* data) {
+  for (int i = model.num_links() - 1; i >= 0; --i) {
+    const Vector6& fj = data->f_joint[i];
+    ApplyKTranspose(model, i, fj, data->tau.data() + model.link(i).idx_v);  // Eq. 39
+    const int p = model.parent(i);
+    if (p >= 0) data->f_joint[p] += data->pose_rel[i].ActForce(fj);  // Eq. 38
+  }
+}
+
+/// The base acceleration that puts gravity into inverse dynamics: vdot_0 = [-g; 0].
+inline Vector6 GravityBaseAcceleration(const Model& model) {
+  Vector6 a = Vector6::Zero();
+  a.head<3>() = -model.gravity();
+  return a;
+}
+
 }  // namespace motid::internal

@@ -3,8 +3,10 @@
 
 #include <vector>
 
+#include "motid/model/joint.h"
 #include "motid/model/model.h"
 #include "motid/spatial/cmtm.h"
+#include "motid/spatial/inertia.h"
 #include "motid/spatial/types.h"
 
 namespace motid {
@@ -34,6 +36,27 @@ class Data {
   std::vector<Vector6> f_joint;  ///< f_i^{p(i)}: constraint force of joint i (Eq. 38), link frame
   VectorX tau;                   ///< joint torques tau (Eq. 39), nv; for a free joint the
                                  ///< 6-D wrench needed from outside, in the link frame
+
+  // ---- Jacobian terms (ComputeJacobianTerms), all in the world frame ----
+  bool terms_with_dynamics = false;  ///< kDynamics terms (forces available)
+  std::vector<Vector6> V;            ///< A_i v_i
+  std::vector<Vector6> W;            ///< A_i vdot_i
+  /// Per coordinate c of link k = link_of_coordinate(c): rows 0-5 of SY hold S = A_k K_k, rows
+  /// 6-11 Y = [(V_p + V_k).] S; rows 0-5 of TU hold T = [V_p.] S, rows 6-11
+  /// U = [W_p.] S + [V_p.] T (p the parent of k; V, W of the world are 0 and the base
+  /// acceleration). 12 x nv each.
+  MatrixX SY, TU;
+  std::vector<SpatialInertia> M_world;   ///< single link inertia A^-T M A^-1
+  std::vector<SpatialInertia> Mc_world;  ///< composite inertia Mhat (Eq. 97), world frame
+  std::vector<Matrix6> Dc_world;         ///< composite Dhat (Eq. 98), world frame
+  std::vector<Vector6> f_joint_world;    ///< A_i^-T f_i^{p(i)}
+  /// Torque-row factors, nv x 12: row c = [b_c a_c] with a = S^T Mhat, b = S^T (Dhat - Mhat [V.]).
+  MatrixX BA;
+  /// Constraint-force columns of each coordinate for its ancestors' rows (Eq. 78, k in C(j)),
+  /// world frame, 6 x 3nv in the [theta | psi | psidot] layout.
+  MatrixX F;
+  std::vector<CoordinateMap> Q;    ///< joint maps (spherical and free joints)
+  mutable std::vector<char> mark;  ///< scratch: subtree membership
 
   // ---- CMTM chain product (ComputeForwardKinematicsByCmtm) ----
   std::vector<Cmtm> X;      ///< X_i (Eq. 40)

@@ -1,0 +1,244 @@
+// Link-motion, link-force, joint-force and torque Jacobians from the prepared world-frame terms
+// (see jacobian_terms.cc for the correspondence with the paper's Appendix-B blocks).
+#include "motid/cmtm/jacobians.h"
+
+#include <cassert>
+
+#include "motid/spatial/motion.h"
+
+namespace motid {
+
+namespace {
+
+// Columns of coordinate c for row link j in the world frame: the three 18-vectors
+// [dalpha; dv; dvdot] of its theta, psi and psidot columns (ancestor or self k of j).
+struct WorldColumns {
+  Vector6 s, t, u, y;
+};
+
+inline WorldColumns Columns(const Data& d, int c) {
+  return {d.SY.col(c).head<6>(), d.TU.col(c).head<6>(), d.TU.col(c).tail<6>(),
+          d.SY.col(c).tail<6>()};
+}
+
+// Marks the links of the subtree rooted at j (j included) in d.mark for indices >= j.
+void MarkSubtree(const Model& model, const Data& d, int j) {
+  d.mark[j] = 1;
+  for (int i = j + 1; i < model.num_links(); ++i) {
+    const int p = model.parent(i);
+    d.mark[i] = (p == j) || (p > j && d.mark[p]);
+  }
+}
+
+// J <- J blockdiag(Q) in the [theta | psi | psidot] layout, row by row (no allocation).
+void ApplyCoordinateMaps(const Model& model, const Data& d, Eigen::Ref<MatrixX> J) {
+  const int nv = model.nv();
+  for (int k = 0; k < model.num_links(); ++k) {
+    const JointType type = model.joint_type(k);
+    if (type != JointType::kSpherical && type != JointType::kFree) continue;
+    const int n = model.link(k).nv, iv = model.link(k).idx_v;
+    const CoordinateMap& Q = d.Q[k];
+    Eigen::Matrix<double, 1, Eigen::Dynamic, Eigen::RowMajor, 1, 18> row(3 * n), out(3 * n);
+    for (int r = 0; r < J.rows(); ++r) {
+      for (int b = 0; b < 3; ++b) row.segment(b * n, n) = J.row(r).segment(b * nv + iv, n);
+      if (row.isZero(0.0)) continue;
+      out.noalias() = row * Q;
+      for (int b = 0; b < 3; ++b) J.row(r).segment(b * nv + iv, n) = out.segment(b * n, n);
+    }
+  }
+}
+
+}  // namespace
+
+void GetLinkMotionJacobian(const Model& model, const Data& d, int j, JacobianVariables vars,
+                           Eigen::Ref<MatrixX> J) {
+  const int nv = model.nv();
+  assert(J.rows() == 18 && J.cols() == 3 * nv);
+  J.setZero();
+  const Transform& Aj = d.pose[j];
+  const Vector6& Vj = d.V[j];
+  for (int k = j; k >= 0; k = model.parent(k)) {
+    const Link& L = model.link(k);
+    for (int m = 0; m < L.nv; ++m) {
+      const int c = L.idx_v + m;
+      const WorldColumns w = Columns(d, c);
+      const Vector6 s_j = Aj.ActInverse(w.s);
+      J.col(c).segment<6>(0) = s_j;                                         // dalpha
+      J.col(c).segment<6>(6) = Aj.ActInverse(w.t);                          // dv
+      J.col(c).segment<6>(12) = Aj.ActInverse(w.u - MotionCross(Vj, w.t));  // dvdot
+      J.col(nv + c).segment<6>(6) = s_j;
+      J.col(nv + c).segment<6>(12) = Aj.ActInverse(w.y - MotionCross(Vj, w.s));
+      J.col(2 * nv + c).segment<6>(12) = s_j;
+    }
+  }
+  if (vars == JacobianVariables::kCoordinates) ApplyCoordinateMaps(model, d, J);
+}
+
+void GetLinkForceJacobian(const Model& model, const Data& d, int j, JacobianVariables vars,
+                          Eigen::Ref<MatrixX> Lj) {
+  assert(d.terms_with_dynamics);
+  const int nv = model.nv();
+  assert(Lj.rows() == 6 && Lj.cols() == 3 * nv);
+  Lj.setZero();
+  // df_j = H_j dx_j (Eqs. 61-62) with H_j = [O, D_j, M_j], in the world: D^w dv + M^w dvdot.
+  const SpatialInertia& Mw = d.M_world[j];
+  const Vector6& Vj = d.V[j];
+  const Vector6 h = Mw * Vj;
+  const Transform& Aj = d.pose[j];
+  // D^w x = -([h.^] x + [V.]^T M^w x)
+  auto Dw = [&](const Vector6& x) -> Vector6 {
+    return -(MotionCrossTranspose(x, h) + MotionCrossTranspose(Vj, Mw * x));
+  };
+  for (int k = j; k >= 0; k = model.parent(k)) {
+    const Link& L = model.link(k);
+    for (int m = 0; m < L.nv; ++m) {
+      const int c = L.idx_v + m;
+      const WorldColumns w = Columns(d, c);
+      Lj.col(c) = Aj.ActInverseForce(Dw(w.t) + Mw * (w.u - MotionCross(Vj, w.t)));
+      Lj.col(nv + c) = Aj.ActInverseForce(Dw(w.s) + Mw * (w.y - MotionCross(Vj, w.s)));
+      Lj.col(2 * nv + c) = Aj.ActInverseForce(Mw * w.s);
+    }
+  }
+  if (vars == JacobianVariables::kCoordinates) ApplyCoordinateMaps(model, d, Lj);
+}
+
+void GetJointForceJacobian(const Model& model, const Data& d, int j, JacobianVariables vars,
+                           Eigen::Ref<MatrixX> N) {
+  assert(d.terms_with_dynamics);
+  const int nv = model.nv();
+  assert(N.rows() == 6 && N.cols() == 3 * nv);
+  N.setZero();
+  const Transform& Aj = d.pose[j];
+  const SpatialInertia& Mc = d.Mc_world[j];
+  const Matrix6& Dc = d.Dc_world[j];
+  const Vector6& Vj = d.V[j];
+  // k in P^(j): Hhat_j J_(j,k) (Eq. 78, first case).
+  for (int k = j; k >= 0; k = model.parent(k)) {
+    const Link& L = model.link(k);
+    for (int m = 0; m < L.nv; ++m) {
+      const int c = L.idx_v + m;
+      const WorldColumns w = Columns(d, c);
+      N.col(c) = Aj.ActInverseForce(Dc * w.t + Mc * (w.u - MotionCross(Vj, w.t)));
+      N.col(nv + c) = Aj.ActInverseForce(Dc * w.s + Mc * (w.y - MotionCross(Vj, w.s)));
+      N.col(2 * nv + c) = Aj.ActInverseForce(Mc * w.s);
+    }
+  }
+  // k in C(j), all descendants: A_k^{j-T} (Hhat_k J_(k,k) - [f_k^{p(k)}.^] T G_k) (second case).
+  MarkSubtree(model, d, j);
+  for (int k = j + 1; k < model.num_links(); ++k) {
+    if (!d.mark[k]) continue;
+    const Link& L = model.link(k);
+    for (int m = 0; m < L.nv; ++m) {
+      const int c = L.idx_v + m;
+      for (int b = 0; b < 3; ++b)
+        N.col(b * nv + c) = Aj.ActInverseForce(d.F.col(b * nv + c).head<6>());
+    }
+  }
+  if (vars == JacobianVariables::kCoordinates) ApplyCoordinateMaps(model, d, N);
+}
+
+void GetTorqueJacobianRows(const Model& model, const Data& d, int j, JacobianVariables vars,
+                           Eigen::Ref<MatrixX> dtau) {
+  assert(d.terms_with_dynamics);
+  const int nv = model.nv();
+  const Link& Lj = model.link(j);
+  assert(dtau.rows() == Lj.nv && dtau.cols() == 3 * nv);
+  dtau.setZero();
+  for (int r = 0; r < Lj.nv; ++r) {
+    const int row = Lj.idx_v + r;
+    const Eigen::Matrix<double, 1, 12> ba = d.BA.row(row);
+    // ancestors and self: [b a] . [T; U], [b a] . [S; Y], a . S
+    for (int k = j; k >= 0; k = model.parent(k)) {
+      const Link& L = model.link(k);
+      for (int m = 0; m < L.nv; ++m) {
+        const int c = L.idx_v + m;
+        dtau(r, c) = ba.dot(d.TU.col(c));
+        dtau(r, nv + c) = ba.dot(d.SY.col(c));
+        dtau(r, 2 * nv + c) = ba.tail<6>().dot(d.SY.col(c).head<6>());
+      }
+    }
+    // descendants: S_j^T F_k
+    const Vector6 s = d.SY.col(row).head<6>();
+    MarkSubtree(model, d, j);
+    for (int k = j + 1; k < model.num_links(); ++k) {
+      if (!d.mark[k]) continue;
+      const Link& L = model.link(k);
+      for (int m = 0; m < L.nv; ++m) {
+        const int c = L.idx_v + m;
+        for (int b = 0; b < 3; ++b) dtau(r, b * nv + c) = s.dot(d.F.col(b * nv + c).head<6>());
+      }
+    }
+  }
+  if (vars == JacobianVariables::kCoordinates) ApplyCoordinateMaps(model, d, dtau);
+}
+
+void GetTorqueJacobian(const Model& model, Data* d, JacobianVariables vars,
+                       Eigen::Ref<MatrixX> dtau) {
+  assert(d->terms_with_dynamics);
+  const int nv = model.nv();
+  assert(dtau.rows() == nv && dtau.cols() == 3 * nv);
+  auto theta = dtau.leftCols(nv);
+  auto psi = dtau.middleCols(nv, nv);
+  auto psidot = dtau.rightCols(nv);
+  const auto S_T = d->SY.topRows<6>().transpose();
+  // Lower triangles (column link an ancestor of, or the same as, the row link).
+  theta.triangularView<Eigen::Lower>() = d->BA * d->TU;
+  psi.triangularView<Eigen::Lower>() = d->BA * d->SY;
+  psidot.triangularView<Eigen::Lower>() = d->BA.rightCols<6>() * d->SY.topRows<6>();
+  // Strict upper triangles (column link a descendant of the row link).
+  theta.triangularView<Eigen::StrictlyUpper>() = S_T * d->F.leftCols(nv);
+  psi.triangularView<Eigen::StrictlyUpper>() = S_T * d->F.middleCols(nv, nv);
+  psidot.triangularView<Eigen::StrictlyUpper>() = psidot.transpose();
+  // Multi-DOF joints: their own diagonal blocks follow the ancestor formula throughout, and
+  // links on other branches give zero (Eq. 78, third case).
+  bool serial = true;
+  for (int i = 0; i < model.num_links(); ++i) serial = serial && model.parent(i) == i - 1;
+  for (int j = 0; j < model.num_links(); ++j) {
+    const Link& Lj = model.link(j);
+    if (Lj.nv == 0) continue;
+    if (!serial) {
+      MarkSubtree(model, *d, j);
+      for (int k = j - 1; k >= 0; --k) d->mark[k] = 0;
+      for (int k = j; k >= 0; k = model.parent(k)) d->mark[k] = 1;
+      for (int k = 0; k < model.num_links(); ++k) {
+        if (d->mark[k]) continue;
+        const Link& L = model.link(k);
+        for (int b = 0; b < 3; ++b) dtau.block(Lj.idx_v, b * nv + L.idx_v, Lj.nv, L.nv).setZero();
+      }
+    }
+    if (Lj.nv > 1) {
+      for (int r = Lj.idx_v; r < Lj.idx_v + Lj.nv; ++r) {
+        for (int c = r + 1; c < Lj.idx_v + Lj.nv; ++c) {
+          dtau(r, c) = d->BA.row(r).dot(d->TU.col(c).transpose());
+          dtau(r, nv + c) = d->BA.row(r).dot(d->SY.col(c).transpose());
+        }
+      }
+    }
+  }
+  if (vars == JacobianVariables::kCoordinates) ApplyCoordinateMaps(model, *d, dtau);
+}
+
+MatrixX LinkMotionJacobianBlock(const Model& model, const Data& d, int j, int k) {
+  const Link& L = model.link(k);
+  MatrixX J = MatrixX::Zero(18, 3 * L.nv);
+  if (!model.IsAncestorOrSelf(k, j)) return J;                   // s_(j,k) = 0 (Eq. 33)
+  const Matrix6 A = (d.pose[j].Inverse() * d.pose[k]).Matrix();  // A_j^{k-1}: frame k -> frame j
+  const Vector6 vhat = d.v[k] - d.v_rel[k];                      // Eq. 88
+  const Vector6 vdothat = d.vdot[k] - d.vdot_rel[k] - MotionCross(vhat, d.v_rel[k]);  // Eq. 89
+  const Vector6 v_kj = d.v[k] - (d.pose[k].Inverse() * d.pose[j]).Act(d.v[j]);        // v_k^j
+  const Matrix6 X2 = A * MotionCross(vhat);                                           // Eq. 85
+  const Matrix6 X3 = A * MotionCross(vhat + v_kj);                                    // Eq. 86
+  const Matrix6 X4 =
+      A * (MotionCross(vdothat) + MotionCross(v_kj - d.v_rel[k]) * MotionCross(vhat));  // Eq. 87
+  const MotionSubspace& K = model.K(k);
+  const int n = L.nv;
+  J.block(0, 0, 6, n) = A * K;
+  J.block(6, 0, 6, n) = X2 * K;
+  J.block(6, n, 6, n) = A * K;
+  J.block(12, 0, 6, n) = X4 * K;
+  J.block(12, n, 6, n) = X3 * K;
+  J.block(12, 2 * n, 6, n) = A * K;
+  return J;
+}
+
+}  // namespace motid
