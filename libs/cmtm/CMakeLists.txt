@@ -12,10 +12,6 @@ if(MOTID_BUILD_TESTS)
   motid_add_test(cmtm_kdl_test SOURCES tests/kdl_test.cc
     DEPS motid::cmtm motid::test_support motid::kdl_support)
 endif()
-if(MOTID_BUILD_BENCHMARKS AND MOTID_BUILD_TESTS)
-  motid_add_benchmark(dynamics_benchmark SOURCES benchmarks/dynamics_benchmark.cc
-    DEPS motid::cmtm motid::test_support motid::kdl_support)
-endif()
 if(MOTID_BUILD_TESTS)
   motid_add_test(cmtm_jacobians_test SOURCES tests/jacobians_test.cc
     DEPS motid::cmtm motid::test_support motid::autodiff_support)

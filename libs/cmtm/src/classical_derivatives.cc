@@ -1,7 +1,5 @@
 #include "motid/cmtm/classical_derivatives.h"
 
-#include <array>
-
 #include "kinematic_pass.h"
 #include "motid/cmtm/inverse_dynamics.h"
 #include "motid/model/error.h"
@@ -25,7 +23,7 @@ template <typename Out>
 void DifferentiateOneVariable(const Model& model, const Data& d, int k, Variable var,
                               ClassicalDerivativesWorkspace* w, Out&& out) {
   const int n = model.num_links();
-  const Vector6 K = internal::ApplyK(model, k, std::array<double, 1>{1.0}.data());
+  const Vector6 K = model.K(k).col(0);
   // Forward: only the subtree of k moves.
   w->in_subtree[k] = 1;
   for (int i = k; i < n; ++i) {
@@ -33,7 +31,7 @@ void DifferentiateOneVariable(const Model& model, const Data& d, int k, Variable
     if (i > k) w->in_subtree[i] = p >= k && w->in_subtree[p];
     if (!w->in_subtree[i]) continue;
     const Transform& A = d.pose_rel[i];
-    Vector6 dv, dvdot;
+    Vector6 dv = Vector6::Zero(), dvdot = Vector6::Zero();
     if (i == k) {
       const Vector6 x = d.v[i] - d.v_rel[i];  // A^-1 v_p
       const Vector6 y =

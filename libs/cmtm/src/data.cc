@@ -23,13 +23,14 @@ Data::Data(const Model& model) {
   TU = MatrixX::Zero(12, nv);
   M_world.assign(n, SpatialInertia());
   Mc_world.assign(n, SpatialInertia());
-  Dc_world.assign(n, Matrix6::Zero());
+  Psym_world.assign(n, Matrix6::Zero());
+  hc_world.assign(n, Vector6::Zero());
   f_joint_world.assign(n, Vector6::Zero());
   BA = MatrixX::Zero(nv, 12);
   F = MatrixX::Zero(6, 3 * nv);
   Q.resize(n);
   for (int i = 0; i < n; ++i) Q[i].setIdentity(3 * model.link(i).nv, 3 * model.link(i).nv);
-  mark.assign(n, 0);
+
   X_rel.assign(n, Cmtm());
 }
 

@@ -6,27 +6,20 @@
 //   A_j X3 K = [(V_p + V_k - V_j).] S_k                 =  Y_k - [V_j.] S_k
 //   A_j X4 K = [W_p.] S_k + [(V_p - V_j).][V_p.] S_k    =  U_k - [V_j.] T_k
 // (A_k vhat_k = V_p, A_k vdothat_k = W_p, A_k v_k^j = V_k - V_j, A_k K psi_k = V_k - V_p), so the
-// columns of joint k depend on the row link j only through [V_j.]. The composites Mhat (97) and
-// Dhat (98) become Mc = A^-T Mhat A^-1 and Dc = A^-T Dhat A^-1 with the recursion
+// columns of joint k depend on the row link j only through [V_j.].
+//
+// The composites Mhat (97) and Dhat (98) become Mc = A^-T Mhat A^-1 and Dc = A^-T Dhat A^-1 with
 //   Dc_j = D^w_j + sum_{c in C(j)} (Dc_c - Mc_c [(V_c - V_j).]),  D^w = -([(M^w V).^] + [V.]^T
 //   M^w).
+// Every Jacobian needs Dc_j only through P_j = Dc_j - Mc_j [V_j.], and the recursion gives
+//   P_j = sum_{i in subtree(j)} E_i,   E_i = -[h_i.^] - (B_i + B_i^T),  B_i = M^w_i [V_i.],
+// with h_i = M^w_i V_i: a plain subtree sum of a symmetric part and a force-cross part.
 #include "motid/cmtm/jacobians.h"
 
 #include "kinematic_pass.h"
 #include "motid/spatial/motion.h"
 
 namespace motid {
-
-namespace {
-
-// M [x.] for a spatial inertia M and a motion vector x, column by column.
-Matrix6 InertiaTimesMotionCross(const SpatialInertia& M, const Vector6& x) {
-  Matrix6 out;
-  for (int c = 0; c < 6; ++c) out.col(c) = M * MotionCross(x, Vector6::Unit(c));
-  return out;
-}
-
-}  // namespace
 
 void ComputeJacobianTerms(const Model& model, const Eigen::Ref<const VectorX>& q,
                           const Eigen::Ref<const VectorX>& qd, const Eigen::Ref<const VectorX>& qdd,
@@ -44,25 +37,33 @@ void ComputeJacobianTerms(const Model& model, const Eigen::Ref<const VectorX>& q
   data->terms_with_dynamics = dynamics;
   const int n = model.num_links();
 
-  // Forward: world twists and the per-coordinate columns S, Y, T, U.
+  // Forward: world twists, the per-coordinate columns S, Y, T, U and the per-link terms E_i.
   for (int i = 0; i < n; ++i) {
     const Link& L = model.link(i);
     const Transform& A = data->pose[i];
-    data->V[i] = A.Act(data->v[i]);
+    const Vector6 V = A.Act(data->v[i]);
+    data->V[i] = V;
     data->W[i] = A.Act(data->vdot[i]);
     const int p = L.parent;
     const Vector6 Vp = p < 0 ? Vector6::Zero() : data->V[p];
     const Vector6 Wp = p < 0 ? vdot0 : data->W[p];
-    const Vector6 Vsum = Vp + data->V[i];
-    const MotionSubspace& K = model.K(i);
+    const Vector6 Vsum = Vp + V;
     for (int k = 0; k < L.nv; ++k) {
       const int c = L.idx_v + k;
-      const Vector6 s = A.Act(K.col(k));
+      Vector6 s;
+      if (model.joint_type(i) == JointType::kRevolute) {
+        s.tail<3>().noalias() = A.R * model.joint_axis(i);
+        s.head<3>() = A.p.cross(s.tail<3>());
+      } else {
+        s = A.Act(model.K(i).col(k));
+      }
       const Vector6 t = MotionCross(Vp, s);
-      data->SY.col(c).head<6>() = s;
-      data->SY.col(c).tail<6>() = MotionCross(Vsum, s);
-      data->TU.col(c).head<6>() = t;
-      data->TU.col(c).tail<6>() = MotionCross(Wp, s) + MotionCross(Vp, t);
+      auto sy = data->SY.col(c);
+      auto tu = data->TU.col(c);
+      sy.head<6>() = s;
+      sy.tail<6>() = MotionCross(Vsum, s);
+      tu.head<6>() = t;
+      tu.tail<6>() = MotionCross(Wp, s) + MotionCross(Vp, t);
     }
     const JointType type = model.joint_type(i);
     if (type == JointType::kSpherical || type == JointType::kFree) {
@@ -73,20 +74,21 @@ void ComputeJacobianTerms(const Model& model, const Eigen::Ref<const VectorX>& q
       const SpatialInertia Mw = L.inertia.Transformed(A.R, A.p);
       data->M_world[i] = Mw;
       data->Mc_world[i] = Mw;
-      const Vector6 h = Mw * data->V[i];
-      data->Dc_world[i] = -(ForceCross(h) + InertiaTimesMotionCross(Mw, data->V[i]).transpose());
+      const Matrix6 B = InertiaTimesMotionCross(Mw, V);
+      data->Psym_world[i] = -(B + B.transpose());
+      data->hc_world[i] = Mw * V;
       data->f_joint_world[i] = A.ActForce(data->f_joint[i]);
     }
   }
   if (!dynamics) return;
 
-  // Backward: composites (Eqs. 97, 98), torque-row factors and descendant force columns (Eq. 78).
+  // Backward: subtree sums (Eqs. 97, 98), torque-row factors and descendant force columns (78).
   const int nv = model.nv();
   for (int i = n - 1; i >= 0; --i) {
     const Link& L = model.link(i);
     const SpatialInertia& Mc = data->Mc_world[i];
-    const Matrix6& Dc = data->Dc_world[i];
-    const Vector6& Vi = data->V[i];
+    const Matrix6& Psym = data->Psym_world[i];
+    const Vector6& hc = data->hc_world[i];
     const Vector6& fj = data->f_joint_world[i];
     for (int k = 0; k < L.nv; ++k) {
       const int c = L.idx_v + k;
@@ -95,16 +97,21 @@ void ComputeJacobianTerms(const Model& model, const Eigen::Ref<const VectorX>& q
       const Vector6 t = data->TU.col(c).head<6>();
       const Vector6 u = data->TU.col(c).tail<6>();
       const Vector6 a = Mc * s;
-      data->F.col(c) = Dc * t + Mc * (u - MotionCross(Vi, t)) - MotionCrossTranspose(s, fj);
-      data->F.col(nv + c) = Dc * s + Mc * (y - MotionCross(Vi, s));
+      const Vector6 Ss = Psym * s;
+      const Vector6 hs = MotionCrossTranspose(s, hc);  // [hc.^] s
+      // theta: P t + Mc u - [fj.^] s; psi: P s + Mc y; psidot: Mc s (with P = Psym - [hc.^])
+      data->F.col(c) =
+          Psym * t - MotionCrossTranspose(t, hc) + Mc * u - MotionCrossTranspose(s, fj);
+      data->F.col(nv + c) = Ss - hs + Mc * y;
       data->F.col(2 * nv + c) = a;
-      data->BA.row(c).head<6>() = (Dc.transpose() * s - MotionCrossTranspose(Vi, a)).transpose();
+      data->BA.row(c).head<6>() = (Ss + hs).transpose();  // b = P^T s
       data->BA.row(c).tail<6>() = a.transpose();
     }
     const int p = L.parent;
     if (p >= 0) {
       data->Mc_world[p] = data->Mc_world[p] + Mc;
-      data->Dc_world[p] += Dc - InertiaTimesMotionCross(Mc, Vi - data->V[p]);
+      data->Psym_world[p] += Psym;
+      data->hc_world[p] += hc;
     }
   }
 }

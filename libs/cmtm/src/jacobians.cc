@@ -21,29 +21,30 @@ inline WorldColumns Columns(const Data& d, int c) {
           d.SY.col(c).tail<6>()};
 }
 
-// Marks the links of the subtree rooted at j (j included) in d.mark for indices >= j.
-void MarkSubtree(const Model& model, const Data& d, int j) {
-  d.mark[j] = 1;
-  for (int i = j + 1; i < model.num_links(); ++i) {
-    const int p = model.parent(i);
-    d.mark[i] = (p == j) || (p > j && d.mark[p]);
-  }
+// Columns of one n-DOF joint in one row: row <- row Q for the block lower-triangular Q of
+// ComputeCoordinateMap, with fixed-size n x n blocks.
+template <int n, typename Row>
+void MapRow(const CoordinateMap& Q, int nv, int iv, Row&& row) {
+  using RowN = Eigen::Matrix<double, 1, n>;
+  const RowN r0 = row.template segment<n>(iv), r1 = row.template segment<n>(nv + iv),
+             r2 = row.template segment<n>(2 * nv + iv);
+  if (r0.isZero(0.0) && r1.isZero(0.0) && r2.isZero(0.0)) return;
+  const auto Qb = [&](int a, int b) { return Q.template block<n, n>(a * n, b * n); };
+  row.template segment<n>(iv) = r0 * Qb(0, 0) + r1 * Qb(1, 0) + r2 * Qb(2, 0);
+  row.template segment<n>(nv + iv) = r1 * Qb(1, 1) + r2 * Qb(2, 1);
+  row.template segment<n>(2 * nv + iv) = r2 * Qb(2, 2);
 }
 
-// J <- J blockdiag(Q) in the [theta | psi | psidot] layout, row by row (no allocation).
+// J <- J blockdiag(Q) in the [theta | psi | psidot] layout (no allocation).
 void ApplyCoordinateMaps(const Model& model, const Data& d, Eigen::Ref<MatrixX> J) {
   const int nv = model.nv();
   for (int k = 0; k < model.num_links(); ++k) {
     const JointType type = model.joint_type(k);
-    if (type != JointType::kSpherical && type != JointType::kFree) continue;
-    const int n = model.link(k).nv, iv = model.link(k).idx_v;
-    const CoordinateMap& Q = d.Q[k];
-    Eigen::Matrix<double, 1, Eigen::Dynamic, Eigen::RowMajor, 1, 18> row(3 * n), out(3 * n);
-    for (int r = 0; r < J.rows(); ++r) {
-      for (int b = 0; b < 3; ++b) row.segment(b * n, n) = J.row(r).segment(b * nv + iv, n);
-      if (row.isZero(0.0)) continue;
-      out.noalias() = row * Q;
-      for (int b = 0; b < 3; ++b) J.row(r).segment(b * nv + iv, n) = out.segment(b * n, n);
+    const int iv = model.link(k).idx_v;
+    if (type == JointType::kSpherical) {
+      for (int r = 0; r < J.rows(); ++r) MapRow<3>(d.Q[k], nv, iv, J.row(r));
+    } else if (type == JointType::kFree) {
+      for (int r = 0; r < J.rows(); ++r) MapRow<6>(d.Q[k], nv, iv, J.row(r));
     }
   }
 }
@@ -110,23 +111,22 @@ void GetJointForceJacobian(const Model& model, const Data& d, int j, JacobianVar
   N.setZero();
   const Transform& Aj = d.pose[j];
   const SpatialInertia& Mc = d.Mc_world[j];
-  const Matrix6& Dc = d.Dc_world[j];
-  const Vector6& Vj = d.V[j];
-  // k in P^(j): Hhat_j J_(j,k) (Eq. 78, first case).
+  // P_j = Dc_j - Mc_j [V_j.] (see jacobian_terms.cc)
+  const Matrix6 P = d.Psym_world[j] - ForceCross(d.hc_world[j]);
+  // k in P^(j): Hhat_j J_(j,k) (Eq. 78, first case); in the world
+  // Dc_j (T) + Mc_j (U - [V_j.] T) = P_j T + Mc_j U, and likewise for the psi columns.
   for (int k = j; k >= 0; k = model.parent(k)) {
     const Link& L = model.link(k);
     for (int m = 0; m < L.nv; ++m) {
       const int c = L.idx_v + m;
       const WorldColumns w = Columns(d, c);
-      N.col(c) = Aj.ActInverseForce(Dc * w.t + Mc * (w.u - MotionCross(Vj, w.t)));
-      N.col(nv + c) = Aj.ActInverseForce(Dc * w.s + Mc * (w.y - MotionCross(Vj, w.s)));
+      N.col(c) = Aj.ActInverseForce(P * w.t + Mc * w.u);
+      N.col(nv + c) = Aj.ActInverseForce(P * w.s + Mc * w.y);
       N.col(2 * nv + c) = Aj.ActInverseForce(Mc * w.s);
     }
   }
   // k in C(j), all descendants: A_k^{j-T} (Hhat_k J_(k,k) - [f_k^{p(k)}.^] T G_k) (second case).
-  MarkSubtree(model, d, j);
-  for (int k = j + 1; k < model.num_links(); ++k) {
-    if (!d.mark[k]) continue;
+  for (const int k : model.subtree(j)) {
     const Link& L = model.link(k);
     for (int m = 0; m < L.nv; ++m) {
       const int c = L.idx_v + m;
@@ -137,38 +137,42 @@ void GetJointForceJacobian(const Model& model, const Data& d, int j, JacobianVar
   if (vars == JacobianVariables::kCoordinates) ApplyCoordinateMaps(model, d, N);
 }
 
+namespace {
+
+// Row `row` (a coordinate of link j) of the tangent torque Jacobian, written to `out` (3nv):
+// ancestors and self by [b a] . [T; U], [b a] . [S; Y], a . S; descendants by S^T F (Eq. 78).
+template <typename Row>
+void TorqueRow(const Model& model, const Data& d, int j, int row, Row&& out) {
+  const int nv = model.nv();
+  const Eigen::Matrix<double, 12, 1> ba = d.BA.row(row).transpose();
+  for (int k = j; k >= 0; k = model.parent(k)) {
+    const Link& L = model.link(k);
+    for (int c = L.idx_v; c < L.idx_v + L.nv; ++c) {
+      out(c) = ba.dot(d.TU.col(c));
+      out(nv + c) = ba.dot(d.SY.col(c));
+      out(2 * nv + c) = ba.tail<6>().dot(d.SY.col(c).head<6>());
+    }
+  }
+  const Vector6 s = d.SY.col(row).head<6>();
+  for (const int k : model.subtree(j)) {
+    const Link& L = model.link(k);
+    for (int c = L.idx_v; c < L.idx_v + L.nv; ++c) {
+      out(c) = s.dot(d.F.col(c).head<6>());
+      out(nv + c) = s.dot(d.F.col(nv + c).head<6>());
+      out(2 * nv + c) = s.dot(d.F.col(2 * nv + c).head<6>());
+    }
+  }
+}
+
+}  // namespace
+
 void GetTorqueJacobianRows(const Model& model, const Data& d, int j, JacobianVariables vars,
                            Eigen::Ref<MatrixX> dtau) {
   assert(d.terms_with_dynamics);
-  const int nv = model.nv();
   const Link& Lj = model.link(j);
-  assert(dtau.rows() == Lj.nv && dtau.cols() == 3 * nv);
+  assert(dtau.rows() == Lj.nv && dtau.cols() == 3 * model.nv());
   dtau.setZero();
-  for (int r = 0; r < Lj.nv; ++r) {
-    const int row = Lj.idx_v + r;
-    const Eigen::Matrix<double, 1, 12> ba = d.BA.row(row);
-    // ancestors and self: [b a] . [T; U], [b a] . [S; Y], a . S
-    for (int k = j; k >= 0; k = model.parent(k)) {
-      const Link& L = model.link(k);
-      for (int m = 0; m < L.nv; ++m) {
-        const int c = L.idx_v + m;
-        dtau(r, c) = ba.dot(d.TU.col(c));
-        dtau(r, nv + c) = ba.dot(d.SY.col(c));
-        dtau(r, 2 * nv + c) = ba.tail<6>().dot(d.SY.col(c).head<6>());
-      }
-    }
-    // descendants: S_j^T F_k
-    const Vector6 s = d.SY.col(row).head<6>();
-    MarkSubtree(model, d, j);
-    for (int k = j + 1; k < model.num_links(); ++k) {
-      if (!d.mark[k]) continue;
-      const Link& L = model.link(k);
-      for (int m = 0; m < L.nv; ++m) {
-        const int c = L.idx_v + m;
-        for (int b = 0; b < 3; ++b) dtau(r, b * nv + c) = s.dot(d.F.col(b * nv + c).head<6>());
-      }
-    }
-  }
+  for (int r = 0; r < Lj.nv; ++r) TorqueRow(model, d, j, Lj.idx_v + r, dtau.row(r));
   if (vars == JacobianVariables::kCoordinates) ApplyCoordinateMaps(model, d, dtau);
 }
 
@@ -177,36 +181,29 @@ void GetTorqueJacobian(const Model& model, Data* d, JacobianVariables vars,
   assert(d->terms_with_dynamics);
   const int nv = model.nv();
   assert(dtau.rows() == nv && dtau.cols() == 3 * nv);
-  auto theta = dtau.leftCols(nv);
-  auto psi = dtau.middleCols(nv, nv);
-  auto psidot = dtau.rightCols(nv);
-  const auto S_T = d->SY.topRows<6>().transpose();
-  // Lower triangles (column link an ancestor of, or the same as, the row link).
-  theta.triangularView<Eigen::Lower>() = d->BA * d->TU;
-  psi.triangularView<Eigen::Lower>() = d->BA * d->SY;
-  psidot.triangularView<Eigen::Lower>() = d->BA.rightCols<6>() * d->SY.topRows<6>();
-  // Strict upper triangles (column link a descendant of the row link).
-  theta.triangularView<Eigen::StrictlyUpper>() = S_T * d->F.leftCols(nv);
-  psi.triangularView<Eigen::StrictlyUpper>() = S_T * d->F.middleCols(nv, nv);
-  psidot.triangularView<Eigen::StrictlyUpper>() = psidot.transpose();
-  // Multi-DOF joints: their own diagonal blocks follow the ancestor formula throughout, and
-  // links on other branches give zero (Eq. 78, third case).
-  bool serial = true;
-  for (int i = 0; i < model.num_links(); ++i) serial = serial && model.parent(i) == i - 1;
-  for (int j = 0; j < model.num_links(); ++j) {
-    const Link& Lj = model.link(j);
-    if (Lj.nv == 0) continue;
-    if (!serial) {
-      MarkSubtree(model, *d, j);
-      for (int k = j - 1; k >= 0; --k) d->mark[k] = 0;
-      for (int k = j; k >= 0; k = model.parent(k)) d->mark[k] = 1;
-      for (int k = 0; k < model.num_links(); ++k) {
-        if (d->mark[k]) continue;
-        const Link& L = model.link(k);
-        for (int b = 0; b < 3; ++b) dtau.block(Lj.idx_v, b * nv + L.idx_v, Lj.nv, L.nv).setZero();
-      }
+  if (!model.is_chain()) {
+    // Trees: visit only the non-zero pairs (ancestors and descendants of each row's link).
+    dtau.setZero();
+    for (int j = 0; j < model.num_links(); ++j) {
+      const Link& Lj = model.link(j);
+      for (int r = Lj.idx_v; r < Lj.idx_v + Lj.nv; ++r) TorqueRow(model, *d, j, r, dtau.row(r));
     }
-    if (Lj.nv > 1) {
+  } else {
+    // Chains: every lower-triangle entry is an ancestor pair and every strict upper-triangle
+    // entry a descendant pair, so both are blocked matrix products.
+    auto theta = dtau.leftCols(nv);
+    auto psi = dtau.middleCols(nv, nv);
+    auto psidot = dtau.rightCols(nv);
+    const auto S_T = d->SY.topRows<6>().transpose();
+    theta.triangularView<Eigen::Lower>() = d->BA * d->TU;
+    psi.triangularView<Eigen::Lower>() = d->BA * d->SY;
+    psidot.triangularView<Eigen::Lower>() = d->BA.rightCols<6>() * d->SY.topRows<6>();
+    theta.triangularView<Eigen::StrictlyUpper>() = S_T * d->F.leftCols(nv);
+    psi.triangularView<Eigen::StrictlyUpper>() = S_T * d->F.middleCols(nv, nv);
+    psidot.triangularView<Eigen::StrictlyUpper>() = psidot.transpose();
+    // A multi-DOF joint's own block follows the ancestor formula above its diagonal too.
+    for (int j = 0; j < model.num_links(); ++j) {
+      const Link& Lj = model.link(j);
       for (int r = Lj.idx_v; r < Lj.idx_v + Lj.nv; ++r) {
         for (int c = r + 1; c < Lj.idx_v + Lj.nv; ++c) {
           dtau(r, c) = d->BA.row(r).dot(d->TU.col(c).transpose());

@@ -129,6 +129,11 @@ Model ModelBuilder::Finalize() const {
     for (int k = 0; k < l.nv; ++k) m.link_of_v_.push_back(i);
   }
   m.nv_ = nv;
+  m.subtree_.assign(m.links_.size(), {});
+  for (int i = 0; i < m.num_links(); ++i) {
+    m.is_chain_ = m.is_chain_ && m.links_[i].parent == i - 1;
+    for (int a = m.links_[i].parent; a >= 0; a = m.links_[a].parent) m.subtree_[a].push_back(i);
+  }
   return m;
 }
 

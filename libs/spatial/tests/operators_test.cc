@@ -187,3 +187,16 @@ TEST(BinaryOperation, AxiomsForCrossAndMotionCross) {
 
 }  // namespace
 }  // namespace motid
+
+namespace motid {
+namespace {
+TEST(SpatialInertia, StructuredProductWithMotionCross) {
+  std::mt19937_64 rng(23);
+  for (int s = 0; s < kSeeds; ++s) {
+    const SpatialInertia I = RandomInertia(rng);
+    const Vector6 x = test::RandomVector6(rng);
+    EXPECT_LT((InertiaTimesMotionCross(I, x) - I.Matrix() * MotionCross(x)).norm(), 1e-13);
+  }
+}
+}  // namespace
+}  // namespace motid

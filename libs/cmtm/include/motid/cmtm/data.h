@@ -48,15 +48,17 @@ class Data {
   MatrixX SY, TU;
   std::vector<SpatialInertia> M_world;   ///< single link inertia A^-T M A^-1
   std::vector<SpatialInertia> Mc_world;  ///< composite inertia Mhat (Eq. 97), world frame
-  std::vector<Matrix6> Dc_world;         ///< composite Dhat (Eq. 98), world frame
-  std::vector<Vector6> f_joint_world;    ///< A_i^-T f_i^{p(i)}
+  /// P = Dhat - Mhat [V.] in the world frame (Dhat of Eq. 98), held as P = Psym - [hc.^]: Psym
+  /// symmetric and hc the composite momentum, because P_j sums a per-link term over the subtree.
+  std::vector<Matrix6> Psym_world;
+  std::vector<Vector6> hc_world;
+  std::vector<Vector6> f_joint_world;  ///< A_i^-T f_i^{p(i)}
   /// Torque-row factors, nv x 12: row c = [b_c a_c] with a = S^T Mhat, b = S^T (Dhat - Mhat [V.]).
   MatrixX BA;
   /// Constraint-force columns of each coordinate for its ancestors' rows (Eq. 78, k in C(j)),
   /// world frame, 6 x 3nv in the [theta | psi | psidot] layout.
   MatrixX F;
-  std::vector<CoordinateMap> Q;    ///< joint maps (spherical and free joints)
-  mutable std::vector<char> mark;  ///< scratch: subtree membership
+  std::vector<CoordinateMap> Q;  ///< joint maps (spherical and free joints)
 
   // ---- CMTM chain product (ComputeForwardKinematicsByCmtm) ----
   std::vector<Cmtm> X;      ///< X_i (Eq. 40)

@@ -51,6 +51,10 @@ class Model {
   const std::vector<Link>& links() const { return links_; }
   int parent(int i) const { return links_[i].parent; }
   const std::vector<int>& children(int i) const { return children_[i]; }
+  /// The links of the subtree below link i (i excluded), in increasing order.
+  const std::vector<int>& subtree(int i) const { return subtree_[i]; }
+  /// True if every link's parent is the previous link (a serial chain).
+  bool is_chain() const { return is_chain_; }
   /// Link of the joint that owns coordinate index `v`.
   int link_of_coordinate(int v) const { return link_of_v_[v]; }
 
@@ -89,6 +93,8 @@ class Model {
   std::vector<Link> links_;
   std::vector<std::vector<int>> children_;
   std::vector<int> link_of_v_;
+  std::vector<std::vector<int>> subtree_;
+  bool is_chain_ = true;
   std::vector<MotionSubspace> K_;
   std::vector<Matrix6> M_;
   std::vector<RevoluteTerms> revolute_terms_;

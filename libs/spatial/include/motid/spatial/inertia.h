@@ -54,6 +54,9 @@ class SpatialInertia {
   Matrix3 io_ = Matrix3::Zero();
 };
 
+/// M [x.] for a spatial inertia M and a motion vector x, by 3x3 blocks.
+Matrix6 InertiaTimesMotionCross(const SpatialInertia& M, const Vector6& x);
+
 /// Eq. 13: f = M vdot - [v.]^T M v, the inertial force of a body in its own frame.
 inline Vector6 RigidBodyForce(const SpatialInertia& M, const Vector6& v, const Vector6& vdot) {
   return M * vdot - MotionCrossTranspose(v, M * v);

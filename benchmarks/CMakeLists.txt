@@ -1,0 +1,6 @@
+# Google Benchmark programs (off the test path). They use the test-support helpers (random states,
+# the KDL chain conversion and the Jet-typed reference recursion), so they need MOTID_BUILD_TESTS.
+motid_add_benchmark(dynamics_benchmark SOURCES dynamics_benchmark.cc
+  DEPS motid::cmtm motid::test_support motid::kdl_support)
+motid_add_benchmark(jacobians_benchmark SOURCES jacobians_benchmark.cc
+  DEPS motid::cmtm motid::test_support motid::kdl_support motid::autodiff_support)

@@ -1,0 +1,139 @@
+// The paper's Fig. 2 and beyond: the torque Jacobian row of the first joint of a serial revolute
+// chain by CMTM (O(N)), the classical recursion (O(N^2)), central finite differences and
+// forward-mode automatic differentiation; the full torque Jacobian on serial chains and the
+// humanoid-like tree; inverse dynamics (motid and KDL) in the same run for the ratios.
+#include <benchmark/benchmark.h>
+
+#include <kdl/chainidsolver_recursive_newton_euler.hpp>
+
+#include "motid/cmtm/classical_derivatives.h"
+#include "motid/cmtm/inverse_dynamics.h"
+#include "motid/cmtm/jacobians.h"
+#include "motid/model/builders.h"
+#include "motid/testing/kdl_chain.h"
+#include "motid/testing/random_state.h"
+#include "motid/testing/templated_rnea.h"
+
+namespace motid {
+namespace {
+
+// Arg 0 selects the humanoid-like tree, N > 0 a serial revolute chain of N joints.
+Model BenchmarkModel(int n) { return n == 0 ? MakeHumanoid() : MakeSerialRevoluteChain(n, 1); }
+
+void BM_InverseDynamics(benchmark::State& st) {
+  const Model model = BenchmarkModel(st.range(0));
+  const testing::State s = testing::RandomState(model, 1);
+  Data data(model);
+  for (auto _ : st) {
+    ComputeInverseDynamics(model, s.q, s.qd, s.qdd, &data);
+    benchmark::DoNotOptimize(data.tau.data());
+  }
+  st.SetLabel(model.name());
+}
+
+void BM_InverseDynamicsKdl(benchmark::State& st) {
+  const Model model = BenchmarkModel(st.range(0));
+  const testing::State s = testing::RandomState(model, 1);
+  const KDL::Chain chain = testing::ToKdlChain(model);
+  KDL::ChainIdSolver_RNE solver(chain, KDL::Vector(0, 0, -9.81));
+  const int n = model.nv();
+  KDL::JntArray q(n), qd(n), qdd(n), tau(n);
+  q.data = s.q;
+  qd.data = s.qd;
+  qdd.data = s.qdd;
+  KDL::Wrenches f_ext(chain.getNrOfSegments(), KDL::Wrench::Zero());
+  for (auto _ : st) {
+    solver.CartToJnt(q, qd, qdd, f_ext, tau);
+    benchmark::DoNotOptimize(tau.data.data());
+  }
+  st.SetLabel(model.name());
+}
+
+// One torque row (joint 1) with respect to all (q, qd, qdd).
+void BM_TorqueRowCmtm(benchmark::State& st) {
+  const Model model = BenchmarkModel(st.range(0));
+  const testing::State s = testing::RandomState(model, 1);
+  Data data(model);
+  Eigen::MatrixXd row(1, 3 * model.nv());
+  for (auto _ : st) {
+    ComputeJacobianTerms(model, s.q, s.qd, s.qdd, JacobianTermsKind::kDynamics, &data);
+    GetTorqueJacobianRows(model, data, 0, JacobianVariables::kCoordinates, row);
+    benchmark::DoNotOptimize(row.data());
+  }
+  st.SetLabel(model.name());
+}
+
+void BM_TorqueRowClassical(benchmark::State& st) {
+  const Model model = BenchmarkModel(st.range(0));
+  const testing::State s = testing::RandomState(model, 1);
+  Data data(model);
+  ClassicalDerivativesWorkspace work(model);
+  Eigen::RowVectorXd row(3 * model.nv());
+  for (auto _ : st) {
+    ComputeTorqueJacobianRowClassical(model, s.q, s.qd, s.qdd, 0, &data, &work, row);
+    benchmark::DoNotOptimize(row.data());
+  }
+  st.SetLabel(model.name());
+}
+
+void BM_TorqueRowFiniteDifference(benchmark::State& st) {
+  const Model model = BenchmarkModel(st.range(0));
+  const testing::State s = testing::RandomState(model, 1);
+  const int nv = model.nv();
+  Data data(model);
+  VectorX x[3] = {s.q, s.qd, s.qdd};
+  Eigen::RowVectorXd row(3 * nv);
+  const double h = 1e-6;
+  for (auto _ : st) {
+    for (int c = 0; c < 3 * nv; ++c) {
+      double& xc = x[c / nv][c % nv];
+      const double x0 = xc;
+      xc = x0 + h;
+      const double tp = ComputeInverseDynamics(model, x[0], x[1], x[2], &data)[0];
+      xc = x0 - h;
+      const double tm = ComputeInverseDynamics(model, x[0], x[1], x[2], &data)[0];
+      xc = x0;
+      row[c] = (tp - tm) / (2 * h);
+    }
+    benchmark::DoNotOptimize(row.data());
+  }
+  st.SetLabel(model.name());
+}
+
+void BM_TorqueRowAutoDiff(benchmark::State& st) {
+  const Model model = BenchmarkModel(st.range(0));
+  const testing::State s = testing::RandomState(model, 1);
+  for (auto _ : st) {
+    // Forward mode needs every input direction for any one output row.
+    const MatrixX J = testing::TorqueJacobianAutoDiff<8>(model, s.q, s.qd, s.qdd);
+    benchmark::DoNotOptimize(J.data());
+  }
+  st.SetLabel(model.name());
+}
+
+void BM_TorqueJacobianFull(benchmark::State& st) {
+  const Model model = BenchmarkModel(st.range(0));
+  const testing::State s = testing::RandomState(model, 1);
+  Data data(model);
+  MatrixX J(model.nv(), 3 * model.nv());
+  for (auto _ : st) {
+    ComputeJacobianTerms(model, s.q, s.qd, s.qdd, JacobianTermsKind::kDynamics, &data);
+    GetTorqueJacobian(model, &data, JacobianVariables::kCoordinates, J);
+    benchmark::DoNotOptimize(J.data());
+  }
+  st.SetLabel(model.name());
+}
+
+#define MOTID_FIG2_SIZES Arg(5)->Arg(10)->Arg(20)->Arg(50)->Arg(100)->Arg(200)->Arg(400)
+BENCHMARK(BM_InverseDynamics)->MOTID_FIG2_SIZES->Arg(25)->Arg(0);
+BENCHMARK(BM_InverseDynamicsKdl)->MOTID_FIG2_SIZES->Arg(25);
+BENCHMARK(BM_TorqueRowCmtm)->MOTID_FIG2_SIZES;
+BENCHMARK(BM_TorqueRowClassical)->MOTID_FIG2_SIZES;
+BENCHMARK(BM_TorqueRowFiniteDifference)->MOTID_FIG2_SIZES;
+BENCHMARK(BM_TorqueRowAutoDiff)->MOTID_FIG2_SIZES;
+BENCHMARK(BM_TorqueJacobianFull)->Arg(25)->Arg(50)->Arg(100)->Arg(200)->Arg(0);
+
+}  // namespace
+}  // namespace motid
+
+BENCHMARK_MAIN();
