@@ -28,6 +28,8 @@ Data::Data(const Model& model) {
   f_joint_world.assign(n, Vector6::Zero());
   BA = MatrixX::Zero(nv, 12);
   F = MatrixX::Zero(6, 3 * nv);
+  subtree_ba.assign(n, Eigen::Matrix<double, 12, 1>::Zero());
+  path_s.assign(n, Vector6::Zero());
   Q.resize(n);
   for (int i = 0; i < n; ++i) Q[i].setIdentity(3 * model.link(i).nv, 3 * model.link(i).nv);
 

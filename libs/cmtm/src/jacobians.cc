@@ -215,6 +215,53 @@ void GetTorqueJacobian(const Model& model, Data* d, JacobianVariables vars,
   if (vars == JacobianVariables::kCoordinates) ApplyCoordinateMaps(model, *d, dtau);
 }
 
+void GetTorqueJacobianTransposeProduct(const Model& model, Data* d,
+                                       const Eigen::Ref<const VectorX>& g, JacobianVariables vars,
+                                       Eigen::Ref<VectorX> out) {
+  assert(d->terms_with_dynamics);
+  const int nv = model.nv(), n = model.num_links();
+  assert(g.size() == nv && out.size() == 3 * nv);
+  // Subtree sums G_k = sum_{rows r of links in subtree(k) and k} g_r [b_r a_r].
+  for (int k = n - 1; k >= 0; --k) {
+    const Link& L = model.link(k);
+    Eigen::Matrix<double, 12, 1>& G = d->subtree_ba[k];
+    G.setZero();
+    for (int r = L.idx_v; r < L.idx_v + L.nv; ++r) G += g[r] * d->BA.row(r).transpose();
+    for (const int c : model.children(k)) G += d->subtree_ba[c];
+  }
+  // Path sums H_k = sum_{rows r of strict ancestors of k} g_r S_r.
+  for (int k = 0; k < n; ++k) {
+    const int p = model.parent(k);
+    Vector6& H = d->path_s[k];
+    H.setZero();
+    if (p < 0) continue;
+    H = d->path_s[p];
+    const Link& Lp = model.link(p);
+    for (int r = Lp.idx_v; r < Lp.idx_v + Lp.nv; ++r) H += g[r] * d->SY.col(r).head<6>();
+  }
+  for (int k = 0; k < n; ++k) {
+    const Link& L = model.link(k);
+    const Eigen::Matrix<double, 12, 1>& G = d->subtree_ba[k];
+    const Vector6& H = d->path_s[k];
+    for (int c = L.idx_v; c < L.idx_v + L.nv; ++c) {
+      out[c] = G.dot(d->TU.col(c)) + H.dot(d->F.col(c).head<6>());
+      out[nv + c] = G.dot(d->SY.col(c)) + H.dot(d->F.col(nv + c).head<6>());
+      out[2 * nv + c] =
+          G.tail<6>().dot(d->SY.col(c).head<6>()) + H.dot(d->F.col(2 * nv + c).head<6>());
+    }
+  }
+  if (vars == JacobianVariables::kCoordinates) {
+    // out^T <- out^T blockdiag(Q)
+    for (int k = 0; k < n; ++k) {
+      const JointType type = model.joint_type(k);
+      const int iv = model.link(k).idx_v;
+      Eigen::Map<Eigen::RowVectorXd> row(out.data(), 3 * nv);
+      if (type == JointType::kSpherical) MapRow<3>(d->Q[k], nv, iv, row);
+      if (type == JointType::kFree) MapRow<6>(d->Q[k], nv, iv, row);
+    }
+  }
+}
+
 MatrixX LinkMotionJacobianBlock(const Model& model, const Data& d, int j, int k) {
   const Link& L = model.link(k);
   MatrixX J = MatrixX::Zero(18, 3 * L.nv);

@@ -283,3 +283,25 @@ TEST(Jacobians, HotPathsDoNotAllocate) {
 
 }  // namespace
 }  // namespace motid
+
+namespace motid {
+namespace {
+TEST(TorqueJacobian, TransposeProductEqualsGTimesJacobian) {
+  for (const Model& model : TestModels()) {
+    const testing::State s = testing::RandomState(model, 83);
+    const int nv = model.nv();
+    Data d(model);
+    ComputeJacobianTerms(model, s.q, s.qd, s.qdd, JacobianTermsKind::kDynamics, &d);
+    const VectorX g = testing::RandomState(model, 84).qd;
+    for (const JacobianVariables vars :
+         {JacobianVariables::kTangent, JacobianVariables::kCoordinates}) {
+      MatrixX full(nv, 3 * nv);
+      GetTorqueJacobian(model, &d, vars, full);
+      VectorX out(3 * nv);
+      GetTorqueJacobianTransposeProduct(model, &d, g, vars, out);
+      EXPECT_LT(MaxError(out.transpose(), g.transpose() * full), 1e-12) << model.name();
+    }
+  }
+}
+}  // namespace
+}  // namespace motid

@@ -58,7 +58,9 @@ class Data {
   /// Constraint-force columns of each coordinate for its ancestors' rows (Eq. 78, k in C(j)),
   /// world frame, 6 x 3nv in the [theta | psi | psidot] layout.
   MatrixX F;
-  std::vector<CoordinateMap> Q;  ///< joint maps (spherical and free joints)
+  std::vector<Eigen::Matrix<double, 12, 1>> subtree_ba;  ///< scratch of the transpose product
+  std::vector<Vector6> path_s;                           ///< scratch of the transpose product
+  std::vector<CoordinateMap> Q;                          ///< joint maps (spherical and free joints)
 
   // ---- CMTM chain product (ComputeForwardKinematicsByCmtm) ----
   std::vector<Cmtm> X;      ///< X_i (Eq. 40)

@@ -66,6 +66,13 @@ void GetTorqueJacobianRows(const Model& model, const Data& data, int link, Jacob
 void GetTorqueJacobian(const Model& model, Data* data, JacobianVariables vars,
                        Eigen::Ref<MatrixX> dtau_dx);
 
+/// The row vector g^T dtau/dx (kDynamics terms): out (3nv) for weights g (nv), in O(N) by a
+/// subtree sum of the ancestor factors and a path sum of the descendant factors (Eq. 78), without
+/// forming the Jacobian. This is the gradient of any scalar function c(tau) with g = dc/dtau.
+void GetTorqueJacobianTransposeProduct(const Model& model, Data* data,
+                                       const Eigen::Ref<const VectorX>& g, JacobianVariables vars,
+                                       Eigen::Ref<VectorX> out);
+
 /// The Jacobian block J_(j,k) = s_(j,k) Xhat_k^j G_k (Eq. 59) of link j with respect to joint k in
 /// the paper's form, from the 6x6 blocks of Appendix B (Eqs. 84-89, with the corrected Eq. 87),
 /// in link frames: 18 x 3n_k, columns [dtheta_k | dpsi_k | dpsidot_k]. Zero when k is not an
