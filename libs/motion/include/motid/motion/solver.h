@@ -1,0 +1,46 @@
+// Solving a MotionProblem by quasi-Newton (Ceres GradientProblemSolver, L-BFGS) with the
+// constraints as penalties (paper Sec. V), raising the penalty weight until they hold.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "motid/motion/problem.h"
+
+namespace motid {
+
+struct MotionSolverOptions {
+  int max_iterations = 2000;  ///< per penalty stage
+  double function_tolerance = 1e-12;
+  double gradient_tolerance = 1e-10;
+  double parameter_tolerance = 1e-12;
+  int lbfgs_rank = 20;
+  double initial_penalty = 1e2;  ///< rho of the first stage
+  double penalty_growth = 10.0;  ///< rho multiplied by this between stages
+  int max_penalty_stages = 6;
+  /// Stop raising rho once every bound term's violation is at most this [quantity units] and
+  /// every point target term (with a time) is within target_tolerance.
+  double violation_tolerance = 0.0;
+  double target_tolerance = 1e-3;
+  /// Called after every iteration with (stage, iteration, cost); return false to stop.
+  std::function<bool(int, int, double)> progress;
+  bool IsValid(std::string* error) const;
+};
+
+struct MotionSolverSummary {
+  bool converged = false;  ///< constraints and targets within their tolerances
+  int iterations = 0;      ///< total over stages
+  int stages = 0;
+  double final_cost = 0.0;  ///< objective at the final rho
+  double penalty_weight = 0.0;
+  double wall_time_s = 0.0;
+  std::string message;  ///< Ceres' last termination message
+  std::vector<TermReport> terms;
+};
+
+/// Minimises problem from z (num_variables), in place. Throws motid::Error on invalid options.
+MotionSolverSummary SolveMotion(MotionProblem* problem, const MotionSolverOptions& options,
+                                VectorX* z);
+
+}  // namespace motid

@@ -1,0 +1,504 @@
+#include "motid/motion/problem.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include "motid/cmtm/inverse_dynamics.h"
+#include "motid/cmtm/jacobians.h"
+#include "motid/model/error.h"
+#include "motid/spatial/skew.h"
+#include "motid/spatial/so3.h"
+
+namespace motid {
+
+int QuantitySize(Quantity q) {
+  switch (q) {
+    case Quantity::kJointPosition:
+    case Quantity::kJointVelocity:
+    case Quantity::kJointAcceleration:
+    case Quantity::kJointTorque:
+    case Quantity::kPointDistance:
+      return 1;
+    case Quantity::kJointForce:
+      return 6;
+    default:
+      return 3;
+  }
+}
+
+namespace {
+
+bool NeedsTrueAcceleration(Quantity q) {
+  return q == Quantity::kPointAcceleration || q == Quantity::kLinkAngularAcceleration;
+}
+
+constexpr int kChunks = 64;  // fixed partition: results independent of the thread count
+
+}  // namespace
+
+struct MotionProblem::Workspace {
+  explicit Workspace(const Model& m)
+      : dyn(m),
+        kin(m),
+        J(18, 3 * m.nv()),
+        N(6, 3 * m.nv()),
+        row(3 * m.nv()),
+        g_x(3 * m.nv()),
+        g_tau(m.nv()),
+        w_dyn(m.num_links()),
+        w_kin(m.num_links()),
+        q(m.nv()),
+        qd(m.nv()),
+        qdd(m.nv()) {}
+  Data dyn, kin;
+  MatrixX J, N;
+  VectorX row, g_x, g_tau;
+  std::vector<Eigen::Matrix<double, 18, 1>> w_dyn, w_kin;  // link-motion gradient weights
+  VectorX q, qd, qdd;
+  VectorX gradient;
+};
+
+MotionProblem::MotionProblem(const Model& model, std::shared_ptr<const JointTrajectory> trajectory,
+                             const VectorX& times, std::vector<Term> terms,
+                             MotionProblemOptions options)
+    : model_(model),
+      trajectory_(std::move(trajectory)),
+      times_(times),
+      terms_(std::move(terms)),
+      options_(std::move(options)) {
+  if (!trajectory_) throw Error("motion problem: no trajectory");
+  if (trajectory_->dof() != model_.nv())
+    throw Error("motion problem: trajectory has " + std::to_string(trajectory_->dof()) +
+                " joints, model '" + model_.name() + "' has " + std::to_string(model_.nv()));
+  const int K = static_cast<int>(times_.size());
+  if (K < 2) throw Error("motion problem: need at least 2 samples");
+  for (int k = 0; k < K; ++k) {
+    if (!std::isfinite(times_[k]) || (k > 0 && times_[k] <= times_[k - 1]))
+      throw Error("motion problem: sample times must be finite and increasing (sample " +
+                  std::to_string(k) + ")");
+  }
+  for (int a : options_.free_anchors)
+    if (a < 0 || a >= trajectory_->num_anchors())
+      throw Error("motion problem: free anchor " + std::to_string(a) + " does not exist");
+  // Trapezoidal quadrature weights.
+  dt_ = VectorX::Zero(K);
+  for (int k = 0; k + 1 < K; ++k) {
+    const double h = times_[k + 1] - times_[k];
+    dt_[k] += 0.5 * h;
+    dt_[k + 1] += 0.5 * h;
+  }
+  weights_.resize(K);
+  for (int k = 0; k < K; ++k) {
+    weights_[k] = trajectory_->MakeSampleWeights();
+    trajectory_->ComputeSampleWeights(times_[k], &weights_[k]);
+  }
+  sample_terms_.assign(K, {});
+  for (int t = 0; t < static_cast<int>(terms_.size()); ++t) {
+    Term& term = terms_[t];
+    const std::string where = "term '" + term.name + "'";
+    const int m = QuantitySize(term.quantity);
+    const bool joint =
+        term.quantity == Quantity::kJointPosition || term.quantity == Quantity::kJointVelocity ||
+        term.quantity == Quantity::kJointAcceleration || term.quantity == Quantity::kJointTorque;
+    if (joint && (term.coordinate < 0 || term.coordinate >= model_.nv()))
+      throw Error(where + ": coordinate " + std::to_string(term.coordinate) + " does not exist");
+    if (!joint && (term.point.link < 0 || term.point.link >= model_.num_links()))
+      throw Error(where + ": link index " + std::to_string(term.point.link) + " does not exist");
+    if (term.quantity == Quantity::kPointDistance &&
+        (term.other.link < 0 || term.other.link >= model_.num_links()))
+      throw Error(where + ": second link index does not exist");
+    if (term.kind == TermKind::kTarget) {
+      if (term.target.size() == 0) term.target = VectorX::Zero(m);
+      if (term.target.size() != m)
+        throw Error(where + ": target has " + std::to_string(term.target.size()) +
+                    " components, expected " + std::to_string(m));
+    } else {
+      const double inf = std::numeric_limits<double>::infinity();
+      if (term.lower.size() == 0) term.lower = VectorX::Constant(m, -inf);
+      if (term.upper.size() == 0) term.upper = VectorX::Constant(m, inf);
+      if (term.lower.size() != m || term.upper.size() != m)
+        throw Error(where + ": bounds need " + std::to_string(m) + " components");
+      if ((term.lower.array() > term.upper.array()).any())
+        throw Error(where + ": lower bound above upper bound");
+    }
+    if (!(term.weight >= 0.0) || !std::isfinite(term.weight))
+      throw Error(where + ": weight must be finite and non-negative");
+    if (term.time >= 0.0) {
+      int best = 0;
+      for (int k = 1; k < K; ++k)
+        if (std::abs(times_[k] - term.time) < std::abs(times_[best] - term.time)) best = k;
+      const double tol = 1e-9 + 0.5 * (K > 1 ? (times_[K - 1] - times_[0]) / (K - 1) : 0.0);
+      if (std::abs(times_[best] - term.time) > tol)
+        throw Error(where + ": time " + std::to_string(term.time) + " s is outside the grid");
+      sample_terms_[best].push_back(t);
+    } else {
+      for (int k = 0; k < K; ++k) sample_terms_[k].push_back(t);
+    }
+    if (NeedsTrueAcceleration(term.quantity))
+      needs_kinematics_ = true;
+    else
+      needs_dynamics_ = true;
+  }
+}
+
+MotionProblem::~MotionProblem() = default;
+
+int MotionProblem::num_variables() const {
+  return trajectory_->num_parameters() +
+         static_cast<int>(options_.free_anchors.size()) * trajectory_->dof();
+}
+
+VectorX MotionProblem::InitialVariables(const VectorX& params) const {
+  if (params.size() != trajectory_->num_parameters())
+    throw Error("motion problem: " + std::to_string(params.size()) + " parameters given, " +
+                std::to_string(trajectory_->num_parameters()) + " expected");
+  VectorX z(num_variables());
+  z.head(params.size()) = params;
+  int offset = static_cast<int>(params.size());
+  for (int a : options_.free_anchors) {
+    z.segment(offset, trajectory_->dof()) = trajectory_->anchor_values().col(a);
+    offset += trajectory_->dof();
+  }
+  return z;
+}
+
+void MotionProblem::Decode(const VectorX& z, VectorX* params, MatrixX* anchors) const {
+  const int np = trajectory_->num_parameters();
+  *params = z.head(np);
+  *anchors = trajectory_->anchor_values();
+  int offset = np;
+  for (int a : options_.free_anchors) {
+    anchors->col(a) = z.segment(offset, trajectory_->dof());
+    offset += trajectory_->dof();
+  }
+}
+
+double MotionProblem::EvaluateChunk(const VectorX& z, int begin, int end, VectorX* gradient,
+                                    Workspace* w, std::vector<TermReport>* report) const {
+  const int nv = model_.nv(), n = model_.num_links();
+  const int npj = trajectory_->parameters_per_joint();
+  const int np = trajectory_->num_parameters();
+  const int num_anchor_cols = trajectory_->num_anchors();
+  const bool grad = gradient != nullptr;
+  // Anchor values (dof x num_anchors) with the free ones taken from z.
+  MatrixX anchors = trajectory_->anchor_values();
+  {
+    int offset = np;
+    for (int a : options_.free_anchors) {
+      anchors.col(a) = z.segment(offset, nv);
+      offset += nv;
+    }
+  }
+  double total = 0.0;
+  for (int k = begin; k < end; ++k) {
+    const std::vector<int>& active = sample_terms_[k];
+    if (active.empty()) continue;
+    const SampleWeights& sw = weights_[k];
+    const int width = static_cast<int>(sw.weights.rows());
+    for (int j = 0; j < nv; ++j) {
+      const auto a = z.segment(j * npj + sw.first, width);
+      w->q[j] = sw.weights.col(0).dot(a);
+      w->qd[j] = sw.weights.col(1).dot(a);
+      w->qdd[j] = sw.weights.col(2).dot(a);
+      if (num_anchor_cols > 0) {
+        w->q[j] += sw.anchors.col(0).dot(anchors.row(j).transpose());
+        w->qd[j] += sw.anchors.col(1).dot(anchors.row(j).transpose());
+        w->qdd[j] += sw.anchors.col(2).dot(anchors.row(j).transpose());
+      }
+    }
+    if (needs_dynamics_)
+      ComputeJacobianTerms(model_, w->q, w->qd, w->qdd, JacobianTermsKind::kDynamics, &w->dyn);
+    if (needs_kinematics_)
+      ComputeJacobianTerms(model_, w->q, w->qd, w->qdd, JacobianTermsKind::kKinematics, &w->kin);
+    if (grad) {
+      w->g_x.setZero();
+      w->g_tau.setZero();
+      for (int i = 0; i < n; ++i) w->w_dyn[i].setZero(), w->w_kin[i].setZero();
+    }
+    bool any_tau = false;
+    for (const int t : active) {
+      const Term& term = terms_[t];
+      const bool all_samples = term.time < 0.0;
+      const double factor = all_samples ? dt_[k] : 1.0;
+      const Data& d = NeedsTrueAcceleration(term.quantity) ? w->kin : w->dyn;
+      const int m = QuantitySize(term.quantity);
+      // The quantity y.
+      Eigen::Matrix<double, 6, 1> y = Eigen::Matrix<double, 6, 1>::Zero();
+      const int link = term.point.link;
+      const Vector3& o = term.point.offset;
+      Vector3 e_orient = Vector3::Zero();
+      switch (term.quantity) {
+        case Quantity::kJointPosition:
+          y[0] = w->q[term.coordinate];
+          break;
+        case Quantity::kJointVelocity:
+          y[0] = w->qd[term.coordinate];
+          break;
+        case Quantity::kJointAcceleration:
+          y[0] = w->qdd[term.coordinate];
+          break;
+        case Quantity::kJointTorque:
+          y[0] = d.tau[term.coordinate];
+          break;
+        case Quantity::kJointForce:
+          y = d.f_joint[link];
+          break;
+        case Quantity::kPointPosition:
+          y.head<3>() = d.pose[link].p + d.pose[link].R * o;
+          break;
+        case Quantity::kPointVelocity: {
+          const Vector6& v = d.v[link];
+          y.head<3>() = d.pose[link].R * (v.head<3>() + v.tail<3>().cross(o));
+          break;
+        }
+        case Quantity::kPointAcceleration: {
+          const Vector6& v = d.v[link];
+          const Vector6& a = d.vdot[link];
+          const Vector3 u = v.head<3>() + v.tail<3>().cross(o);
+          y.head<3>() =
+              d.pose[link].R * (a.head<3>() + a.tail<3>().cross(o) + v.tail<3>().cross(u));
+          break;
+        }
+        case Quantity::kLinkOrientation:
+          e_orient = LogSO3(term.target_rotation.transpose() * d.pose[link].R);
+          y.head<3>() = e_orient;
+          break;
+        case Quantity::kLinkAngularVelocity:
+          y.head<3>() = d.pose[link].R * d.v[link].tail<3>();
+          break;
+        case Quantity::kLinkAngularAcceleration:
+          y.head<3>() = d.pose[link].R * d.vdot[link].tail<3>();
+          break;
+        case Quantity::kPointDistance: {
+          const Vector3 pa = d.pose[link].p + d.pose[link].R * o;
+          const Vector3 pb =
+              d.pose[term.other.link].p + d.pose[term.other.link].R * term.other.offset;
+          y[0] = (pa - pb).norm();
+          break;
+        }
+      }
+      // The term's value and dc/dy.
+      Eigen::Matrix<double, 6, 1> gy = Eigen::Matrix<double, 6, 1>::Zero();
+      double value = 0.0, violation = 0.0;
+      if (term.kind == TermKind::kTarget) {
+        // residual y - target (the orientation quantity is already the error to its target)
+        Eigen::Matrix<double, 6, 1> r = y;
+        if (term.quantity != Quantity::kLinkOrientation) r.head(m) -= term.target;
+        // components beyond m are zero in y and r
+        value = term.weight * factor * r.squaredNorm();
+        gy = 2.0 * term.weight * factor * r;
+        violation = r.cwiseAbs().maxCoeff();
+      } else {
+        const double rho = options_.penalty_weight * term.weight * factor;
+        for (int i = 0; i < m; ++i) {
+          const double hi = y[i] - (term.upper[i] - options_.penalty_margin);
+          const double lo = (term.lower[i] + options_.penalty_margin) - y[i];
+          if (hi > 0.0) value += rho * hi * hi, gy[i] += 2.0 * rho * hi;
+          if (lo > 0.0) value += rho * lo * lo, gy[i] -= 2.0 * rho * lo;
+          violation = std::max({violation, y[i] - term.upper[i], term.lower[i] - y[i]});
+        }
+      }
+      total += value;
+      if (report) {
+        TermReport& r = (*report)[t];
+        r.cost += value;
+        if (violation > r.max_violation) {
+          r.max_violation = violation;
+          r.worst_time = times_[k];
+        }
+        for (int i = 0; i < m; ++i) {
+          r.min_value = std::min(r.min_value, y[i]);
+          r.max_value = std::max(r.max_value, y[i]);
+        }
+      }
+      if (!grad || gy.isZero(0.0)) continue;
+      // Chain dc/dy into dc/dx (coordinates) or into per-link link-motion weights.
+      auto& wl = NeedsTrueAcceleration(term.quantity) ? w->w_kin : w->w_dyn;
+      const Matrix3& R = d.pose[link].R;
+      const Vector3 G = R.transpose() * gy.head<3>();  // dc/dy in the link frame
+      switch (term.quantity) {
+        case Quantity::kJointPosition:
+          w->g_x[term.coordinate] += gy[0];
+          break;
+        case Quantity::kJointVelocity:
+          w->g_x[nv + term.coordinate] += gy[0];
+          break;
+        case Quantity::kJointAcceleration:
+          w->g_x[2 * nv + term.coordinate] += gy[0];
+          break;
+        case Quantity::kJointTorque:
+          w->g_tau[term.coordinate] += gy[0];
+          any_tau = true;
+          break;
+        case Quantity::kJointForce:
+          GetJointForceJacobian(model_, d, link, JacobianVariables::kCoordinates, w->N);
+          w->g_x.noalias() += w->N.transpose() * gy;
+          break;
+        case Quantity::kPointPosition:  // dp = R (dalpha_lin + dalpha_ang x o)
+          wl[link].segment<3>(0) += G;
+          wl[link].segment<3>(3) += o.cross(G);
+          break;
+        case Quantity::kPointVelocity: {  // R (v + w x o)
+          const Vector6& v = d.v[link];
+          const Vector3 u = v.head<3>() + v.tail<3>().cross(o);
+          wl[link].segment<3>(3) += u.cross(G);
+          wl[link].segment<3>(6) += G;
+          wl[link].segment<3>(9) += o.cross(G);
+          break;
+        }
+        case Quantity::kPointAcceleration: {  // R (a + wdot x o + w x (v + w x o))
+          const Vector6& v = d.v[link];
+          const Vector6& a = d.vdot[link];
+          const Vector3 om = v.tail<3>();
+          const Vector3 u = v.head<3>() + om.cross(o);
+          const Vector3 acc = a.head<3>() + a.tail<3>().cross(o) + om.cross(u);
+          wl[link].segment<3>(3) += acc.cross(G);
+          wl[link].segment<3>(6) += -om.cross(G);
+          wl[link].segment<3>(9) += u.cross(G) - o.cross(om.cross(G));
+          wl[link].segment<3>(12) += G;
+          wl[link].segment<3>(15) += o.cross(G);
+          break;
+        }
+        case Quantity::kLinkOrientation:  // de = J_r(e)^-1 dalpha_ang
+          wl[link].segment<3>(3) += RightJacobianSO3(e_orient).transpose().inverse() * gy.head<3>();
+          break;
+        case Quantity::kLinkAngularVelocity:  // R w
+          wl[link].segment<3>(3) += d.v[link].tail<3>().cross(G);
+          wl[link].segment<3>(9) += G;
+          break;
+        case Quantity::kLinkAngularAcceleration:  // R wdot
+          wl[link].segment<3>(3) += d.vdot[link].tail<3>().cross(G);
+          wl[link].segment<3>(15) += G;
+          break;
+        case Quantity::kPointDistance: {
+          const int lb = term.other.link;
+          const Vector3 pa = d.pose[link].p + R * o;
+          const Vector3 pb = d.pose[lb].p + d.pose[lb].R * term.other.offset;
+          const double dist = std::max(y[0], 1e-12);
+          const Vector3 ga = gy[0] * (pa - pb) / dist;
+          const Vector3 Ga = R.transpose() * ga, Gb = -(d.pose[lb].R.transpose() * ga);
+          wl[link].segment<3>(0) += Ga;
+          wl[link].segment<3>(3) += o.cross(Ga);
+          wl[lb].segment<3>(0) += Gb;
+          wl[lb].segment<3>(3) += term.other.offset.cross(Gb);
+          break;
+        }
+      }
+    }
+    if (!grad) continue;
+    if (any_tau) {
+      GetTorqueJacobianTransposeProduct(model_, &w->dyn, w->g_tau, JacobianVariables::kCoordinates,
+                                        w->row);
+      w->g_x += w->row;
+    }
+    for (int i = 0; i < n; ++i) {
+      if (!w->w_dyn[i].isZero(0.0)) {
+        GetLinkMotionJacobian(model_, w->dyn, i, JacobianVariables::kCoordinates, w->J);
+        w->g_x.noalias() += w->J.transpose() * w->w_dyn[i];
+      }
+      if (!w->w_kin[i].isZero(0.0)) {
+        GetLinkMotionJacobian(model_, w->kin, i, JacobianVariables::kCoordinates, w->J);
+        w->g_x.noalias() += w->J.transpose() * w->w_kin[i];
+      }
+    }
+    // Eq. 2: dc/da = dc/dx dx/da, with the sparse B-spline (or Fourier) weights.
+    for (int j = 0; j < nv; ++j) {
+      const Eigen::Vector3d gj(w->g_x[j], w->g_x[nv + j], w->g_x[2 * nv + j]);
+      gradient->segment(j * npj + sw.first, width).noalias() += sw.weights * gj;
+      int offset = np;
+      for (int a : options_.free_anchors) {
+        (*gradient)[offset + j] += sw.anchors.row(a).dot(gj.transpose());
+        offset += nv;
+      }
+    }
+  }
+  return total;
+}
+
+double MotionProblem::Evaluate(const VectorX& z, VectorX* gradient) const {
+  assert(z.size() == num_variables());
+  const int K = static_cast<int>(times_.size());
+  const int chunks = std::min(kChunks, K);
+  std::vector<double> values(chunks, 0.0);
+  std::vector<VectorX> grads(gradient ? chunks : 0);
+  auto body = [&](int c) {
+    thread_local std::unique_ptr<Workspace> ws;
+    thread_local const Model* ws_model = nullptr;
+    if (!ws || ws_model != &model_ || ws->q.size() != model_.nv() ||
+        static_cast<int>(ws->w_dyn.size()) != model_.num_links()) {
+      ws = std::make_unique<Workspace>(model_);
+      ws_model = &model_;
+    }
+    const int begin = static_cast<int>(static_cast<long>(K) * c / chunks);
+    const int end = static_cast<int>(static_cast<long>(K) * (c + 1) / chunks);
+    VectorX* g = nullptr;
+    if (gradient) {
+      grads[c] = VectorX::Zero(num_variables());
+      g = &grads[c];
+    }
+    values[c] = EvaluateChunk(z, begin, end, g, ws.get(), nullptr);
+  };
+  const int threads =
+      options_.num_threads > 0 ? options_.num_threads : tbb::this_task_arena::max_concurrency();
+  if (threads <= 1) {
+    for (int c = 0; c < chunks; ++c) body(c);
+  } else {
+    tbb::task_arena arena(threads);
+    arena.execute([&] { tbb::parallel_for(0, chunks, body); });
+  }
+  double total = 0.0;
+  for (int c = 0; c < chunks; ++c) total += values[c];  // fixed order: deterministic
+  if (gradient) {
+    gradient->setZero(num_variables());
+    for (int c = 0; c < chunks; ++c) *gradient += grads[c];
+  }
+  return total;
+}
+
+std::vector<TermReport> MotionProblem::Report(const VectorX& z) const {
+  std::vector<TermReport> report(terms_.size());
+  for (size_t t = 0; t < terms_.size(); ++t) {
+    report[t].name = terms_[t].name;
+    report[t].max_violation = -std::numeric_limits<double>::infinity();
+    report[t].min_value = std::numeric_limits<double>::infinity();
+    report[t].max_value = -std::numeric_limits<double>::infinity();
+  }
+  Workspace w(model_);
+  EvaluateChunk(z, 0, static_cast<int>(times_.size()), nullptr, &w, &report);
+  return report;
+}
+
+void MotionProblem::Sample(const VectorX& z, MatrixX* q, MatrixX* qd, MatrixX* qdd,
+                           MatrixX* tau) const {
+  const int K = static_cast<int>(times_.size()), nv = model_.nv();
+  VectorX params;
+  MatrixX anchors;
+  Decode(z, &params, &anchors);
+  const int npj = trajectory_->parameters_per_joint();
+  q->resize(K, nv);
+  qd->resize(K, nv);
+  qdd->resize(K, nv);
+  tau->resize(K, nv);
+  Data d(model_);
+  for (int k = 0; k < K; ++k) {
+    const SampleWeights& sw = weights_[k];
+    const int width = static_cast<int>(sw.weights.rows());
+    for (int j = 0; j < nv; ++j) {
+      const auto a = params.segment(j * npj + sw.first, width);
+      Eigen::Vector3d x = sw.weights.transpose() * a;
+      if (anchors.cols() > 0) x += sw.anchors.transpose() * anchors.row(j).transpose();
+      (*q)(k, j) = x[0];
+      (*qd)(k, j) = x[1];
+      (*qdd)(k, j) = x[2];
+    }
+    const VectorX qk = q->row(k).transpose(), qdk = qd->row(k).transpose(),
+                  qddk = qdd->row(k).transpose();
+    tau->row(k) = ComputeInverseDynamics(model_, qk, qdk, qddk, &d).transpose();
+  }
+}
+
+}  // namespace motid

@@ -1,0 +1,122 @@
+#include "motid/motion/solver.h"
+
+#include <chrono>
+#include <cmath>
+
+#include <ceres/gradient_problem.h>
+#include <ceres/gradient_problem_solver.h>
+
+#include "motid/model/error.h"
+
+namespace motid {
+
+namespace {
+
+class Objective final : public ceres::FirstOrderFunction {
+ public:
+  explicit Objective(const MotionProblem& problem) : problem_(problem) {}
+  bool Evaluate(const double* parameters, double* cost, double* gradient) const override {
+    const Eigen::Map<const VectorX> z(parameters, NumParameters());
+    const VectorX zc = z;
+    if (gradient) {
+      VectorX g;
+      *cost = problem_.Evaluate(zc, &g);
+      Eigen::Map<VectorX>(gradient, NumParameters()) = g;
+      return std::isfinite(*cost) && g.allFinite();  // never throw through Ceres
+    }
+    *cost = problem_.Evaluate(zc, nullptr);
+    return std::isfinite(*cost);
+  }
+  int NumParameters() const override { return problem_.num_variables(); }
+
+ private:
+  const MotionProblem& problem_;
+};
+
+class Progress final : public ceres::IterationCallback {
+ public:
+  Progress(const MotionSolverOptions& o, int stage) : options_(o), stage_(stage) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
+    if (options_.progress && !options_.progress(stage_, s.iteration, s.cost))
+      return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
+    return ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  const MotionSolverOptions& options_;
+  int stage_;
+};
+
+bool Satisfied(const MotionProblem& problem, const std::vector<TermReport>& report,
+               const MotionSolverOptions& o) {
+  for (size_t t = 0; t < report.size(); ++t) {
+    const Term& term = problem.terms()[t];
+    if (term.kind == TermKind::kBounds && report[t].max_violation > o.violation_tolerance)
+      return false;
+    if (term.kind == TermKind::kTarget && term.time >= 0.0 &&
+        report[t].max_violation > o.target_tolerance)
+      return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool MotionSolverOptions::IsValid(std::string* error) const {
+  auto fail = [&](const std::string& m) {
+    if (error) *error = m;
+    return false;
+  };
+  if (max_iterations < 0) return fail("max_iterations must be >= 0");
+  if (!(initial_penalty > 0.0)) return fail("initial_penalty must be > 0");
+  if (!(penalty_growth > 1.0)) return fail("penalty_growth must be > 1");
+  if (max_penalty_stages < 1) return fail("max_penalty_stages must be >= 1");
+  if (lbfgs_rank < 1) return fail("lbfgs_rank must be >= 1");
+  if (!(violation_tolerance >= 0.0) || !(target_tolerance >= 0.0))
+    return fail("tolerances must be >= 0");
+  return true;
+}
+
+MotionSolverSummary SolveMotion(MotionProblem* problem, const MotionSolverOptions& options,
+                                VectorX* z) {
+  std::string why;
+  if (!options.IsValid(&why)) throw Error("motion solver options: " + why);
+  if (z->size() != problem->num_variables())
+    throw Error("motion solver: " + std::to_string(z->size()) + " variables given, " +
+                std::to_string(problem->num_variables()) + " expected");
+  const auto start = std::chrono::steady_clock::now();
+  MotionSolverSummary summary;
+  double rho = options.initial_penalty;
+  for (int stage = 0; stage < options.max_penalty_stages; ++stage) {
+    problem->options().penalty_weight = rho;
+    ceres::GradientProblem gp(new Objective(*problem));
+    ceres::GradientProblemSolver::Options so;
+    so.line_search_direction_type = ceres::LBFGS;
+    so.max_lbfgs_rank = options.lbfgs_rank;
+    so.max_num_iterations = options.max_iterations;
+    so.function_tolerance = options.function_tolerance;
+    so.gradient_tolerance = options.gradient_tolerance;
+    so.parameter_tolerance = options.parameter_tolerance;
+    so.logging_type = ceres::SILENT;
+    Progress progress(options, stage);
+    so.callbacks.push_back(&progress);
+    ceres::GradientProblemSolver::Summary s;
+    ceres::Solve(so, gp, z->data(), &s);
+    summary.iterations += static_cast<int>(s.iterations.size()) - 1;
+    summary.stages = stage + 1;
+    summary.final_cost = s.final_cost;
+    summary.penalty_weight = rho;
+    summary.message = s.message;
+    summary.terms = problem->Report(*z);
+    if (Satisfied(*problem, summary.terms, options)) {
+      summary.converged = true;
+      break;
+    }
+    rho *= options.penalty_growth;
+  }
+  summary.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return summary;
+}
+
+}  // namespace motid
