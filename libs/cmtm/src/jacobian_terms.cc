@@ -27,29 +27,31 @@ void ComputeJacobianTerms(const Model& model, const Eigen::Ref<const VectorX>& q
   assert(q.size() == model.nv() && qd.size() == model.nv() && qdd.size() == model.nv());
   const bool dynamics = kind == JacobianTermsKind::kDynamics;
   const Vector6 vdot0 = dynamics ? internal::GravityBaseAcceleration(model) : Vector6::Zero();
-  if (dynamics) {
-    internal::ForwardPass<true, true>(model, q.data(), qd.data(), qdd.data(), vdot0, data);
-    internal::BackwardForcePass(model, data);
-  } else {
-    internal::ForwardPass<true, false>(model, q.data(), qd.data(), qdd.data(), vdot0, data);
-  }
   data->gravity_in_vdot = dynamics;
   data->terms_with_dynamics = dynamics;
   const int n = model.num_links();
 
-  // Forward: world twists, the per-coordinate columns S, Y, T, U and the per-link terms E_i.
+  // Forward: the Newton-Euler recursion in the world frame, where V = A v and its time derivative
+  // W = A vdot obey V_i = V_p + S_i psi_i, W_i = W_p + [V_i.] S_i psi_i + S_i psidot_i, and the
+  // link force A^-T f_i has the form of Eq. 13 with the world inertia; with it the columns S, Y, T,
+  // U and the per-link terms of P.
   for (int i = 0; i < n; ++i) {
     const Link& L = model.link(i);
-    const Transform& A = data->pose[i];
-    const Vector6 V = A.Act(data->v[i]);
-    data->V[i] = V;
-    data->W[i] = A.Act(data->vdot[i]);
+    const int iv = L.idx_v;
     const int p = L.parent;
+    Transform& rel = data->pose_rel[i];
+    internal::RelativePose(model, i, q.data() + iv, &rel);
+    Transform& A = data->pose[i];
+    A = p < 0 ? rel : data->pose[p] * rel;
+    internal::JointVelocity(model, i, q.data() + iv, qd.data() + iv, qdd.data() + iv,
+                            data->psi.data() + iv, data->psidot.data() + iv);
+    data->v_rel[i] = internal::ApplyK(model, i, data->psi.data() + iv);
+    data->vdot_rel[i] = internal::ApplyK(model, i, data->psidot.data() + iv);
     const Vector6 Vp = p < 0 ? Vector6::Zero() : data->V[p];
     const Vector6 Wp = p < 0 ? vdot0 : data->W[p];
-    const Vector6 Vsum = Vp + V;
+    Vector6 Spsi = Vector6::Zero(), Spsidot = Vector6::Zero();
     for (int k = 0; k < L.nv; ++k) {
-      const int c = L.idx_v + k;
+      const int c = iv + k;
       Vector6 s;
       if (model.joint_type(i) == JointType::kRevolute) {
         s.tail<3>().noalias() = A.R * model.joint_axis(i);
@@ -57,32 +59,45 @@ void ComputeJacobianTerms(const Model& model, const Eigen::Ref<const VectorX>& q
       } else {
         s = A.Act(model.K(i).col(k));
       }
+      Spsi += s * data->psi[c];
+      Spsidot += s * data->psidot[c];
+      data->SY.col(c).head<6>() = s;
+    }
+    const Vector6 V = Vp + Spsi;
+    const Vector6 W = Wp + MotionCross(Vp, Spsi) + Spsidot;
+    data->V[i] = V;
+    data->W[i] = W;
+    data->v[i] = A.ActInverse(V);
+    data->vdot[i] = A.ActInverse(W);
+    const Vector6 Vsum = Vp + V;
+    for (int c = iv; c < iv + L.nv; ++c) {
+      const Vector6 s = data->SY.col(c).head<6>();
       const Vector6 t = MotionCross(Vp, s);
-      auto sy = data->SY.col(c);
-      auto tu = data->TU.col(c);
-      sy.head<6>() = s;
-      sy.tail<6>() = MotionCross(Vsum, s);
-      tu.head<6>() = t;
-      tu.tail<6>() = MotionCross(Wp, s) + MotionCross(Vp, t);
+      data->SY.col(c).tail<6>() = MotionCross(Vsum, s);
+      data->TU.col(c).head<6>() = t;
+      data->TU.col(c).tail<6>() = MotionCross(Wp, s) + MotionCross(Vp, t);
     }
     const JointType type = model.joint_type(i);
-    if (type == JointType::kSpherical || type == JointType::kFree) {
-      const int iv = L.idx_v;
+    if (type == JointType::kSpherical || type == JointType::kFree)
       ComputeCoordinateMap(L.joint, q.data() + iv, qd.data() + iv, qdd.data() + iv, &data->Q[i]);
-    }
     if (dynamics) {
       const SpatialInertia Mw = L.inertia.Transformed(A.R, A.p);
       data->M_world[i] = Mw;
       data->Mc_world[i] = Mw;
+      const Vector6 h = Mw * V;
+      const Vector6 fw = Mw * W - MotionCrossTranspose(V, h);  // Eq. 13 in the world frame
+      data->f[i] = A.ActInverseForce(fw);
+      data->f_joint_world[i] = fw;
       const Matrix6 B = InertiaTimesMotionCross(Mw, V);
       data->Psym_world[i] = -(B + B.transpose());
-      data->hc_world[i] = Mw * V;
-      data->f_joint_world[i] = A.ActForce(data->f_joint[i]);
+      data->hc_world[i] = h;
     }
   }
   if (!dynamics) return;
 
-  // Backward: subtree sums (Eqs. 97, 98), torque-row factors and descendant force columns (78).
+  // Backward: joint forces and torques (Eqs. 38, 39: in the world frame the child's force adds
+  // without a transform), subtree sums (Eqs. 97, 98), torque-row factors and descendant force
+  // columns (Eq. 78).
   const int nv = model.nv();
   for (int i = n - 1; i >= 0; --i) {
     const Link& L = model.link(i);
@@ -90,12 +105,14 @@ void ComputeJacobianTerms(const Model& model, const Eigen::Ref<const VectorX>& q
     const Matrix6& Psym = data->Psym_world[i];
     const Vector6& hc = data->hc_world[i];
     const Vector6& fj = data->f_joint_world[i];
+    data->f_joint[i] = data->pose[i].ActInverseForce(fj);
     for (int k = 0; k < L.nv; ++k) {
       const int c = L.idx_v + k;
       const Vector6 s = data->SY.col(c).head<6>();
       const Vector6 y = data->SY.col(c).tail<6>();
       const Vector6 t = data->TU.col(c).head<6>();
       const Vector6 u = data->TU.col(c).tail<6>();
+      data->tau[c] = s.dot(fj);
       const Vector6 a = Mc * s;
       const Vector6 Ss = Psym * s;
       const Vector6 hs = MotionCrossTranspose(s, hc);  // [hc.^] s
@@ -112,6 +129,7 @@ void ComputeJacobianTerms(const Model& model, const Eigen::Ref<const VectorX>& q
       data->Mc_world[p] = data->Mc_world[p] + Mc;
       data->Psym_world[p] += Psym;
       data->hc_world[p] += hc;
+      data->f_joint_world[p] += fj;
     }
   }
 }

@@ -1,0 +1,68 @@
+#include "motid/io/atomic_file.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "motid/model/error.h"
+#include "test_data.h"
+
+namespace motid {
+namespace {
+
+std::string Slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int CountEntries(const std::filesystem::path& dir) {
+  int n = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++n;
+  return n;
+}
+
+TEST(AtomicFile, WritesAndReplaces) {
+  testing::ScratchDir dir;
+  const auto path = dir / "out.txt";
+  WriteFileAtomically(path, "first");
+  EXPECT_EQ(Slurp(path), "first");
+  WriteFileAtomically(path, [](std::ostream& out) { out << "second " << 2; });
+  EXPECT_EQ(Slurp(path), "second 2");
+  EXPECT_EQ(CountEntries(dir.path()), 1) << "no temporary file may be left behind";
+  const std::string binary("a\0b\r\n", 5);
+  WriteFileAtomically(path, binary);
+  EXPECT_EQ(Slurp(path), binary);
+}
+
+TEST(AtomicFile, FailedWriterLeavesOldContents) {
+  testing::ScratchDir dir;
+  const auto path = dir / "keep.txt";
+  WriteFileAtomically(path, "old");
+  EXPECT_THROW(WriteFileAtomically(path,
+                                   [](std::ostream& out) {
+                                     out << "partial";
+                                     throw std::runtime_error("formatting failed");
+                                   }),
+               std::runtime_error);
+  EXPECT_EQ(Slurp(path), "old");
+  EXPECT_EQ(CountEntries(dir.path()), 1);
+}
+
+TEST(AtomicFile, MissingFolderIsAnError) {
+  testing::ScratchDir dir;
+  const auto path = dir / "no" / "such" / "file.txt";
+  try {
+    WriteFileAtomically(path, "x");
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(WriteFileAtomically(std::filesystem::path(), "x"), Error);
+}
+
+}  // namespace
+}  // namespace motid

@@ -1,0 +1,117 @@
+#include "motid/io/csv.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "motid/model/error.h"
+#include "test_data.h"
+
+namespace motid {
+namespace {
+
+TimeTable Parse(const std::string& text, const CsvOptions& options = {}) {
+  std::istringstream in(text);
+  return ReadCsv(in, "mem.csv", options);
+}
+
+TimeTable MakeTable() {
+  TimeTable t;
+  t.labels = {"q0", "q 1, with comma", "say \"hi\""};
+  t.time.setLinSpaced(4, 0.0, 0.3);
+  t.values.resize(4, 3);
+  for (int i = 0; i < 4; ++i) t.values.row(i) << 0.1 * i, -1.0 / (i + 1), 1e-9 * i;
+  t.values(3, 2) = std::numeric_limits<double>::quiet_NaN();
+  t.in_degrees = true;
+  t.metadata = {{"source", "test"}};
+  return t;
+}
+
+TEST(Csv, ReadsHeaderAndRows) {
+  const TimeTable t = Parse("time,a, b ,c\n0,1,2,3\n\n0.5, 4 ,,NaN\r\n");
+  EXPECT_EQ(t.time_label, "time");
+  EXPECT_EQ(t.labels, (std::vector<std::string>{"a", "b", "c"}));
+  EXPECT_EQ(t.num_rows(), 2);
+  EXPECT_DOUBLE_EQ(t.values(1, 0), 4.0);
+  EXPECT_TRUE(std::isnan(t.values(1, 1)));
+  EXPECT_TRUE(std::isnan(t.values(1, 2)));
+  EXPECT_FALSE(t.in_degrees);
+}
+
+TEST(Csv, CommentsGiveUnitsAndMetadata) {
+  const TimeTable t = Parse("# joint trajectory\n# inDegrees=yes\n# subject = s01\nt,q\n0,90\n");
+  EXPECT_TRUE(t.in_degrees);
+  EXPECT_EQ(t.Metadata("subject"), "s01");
+  EXPECT_EQ(t.time_label, "t");
+}
+
+TEST(Csv, RoundTripsWithQuotingAndOtherDelimiters) {
+  testing::ScratchDir dir;
+  const TimeTable t = MakeTable();
+  for (char d : {',', ';', '\t', '|'}) {
+    SCOPED_TRACE(std::string(1, d));
+    const CsvOptions o{.delimiter = d, .write_comments = true};
+    WriteCsv(dir / "t.csv", t, o);
+    const TimeTable r = ReadCsv(dir / "t.csv", o);
+    EXPECT_EQ(r.labels, t.labels);
+    EXPECT_TRUE(r.in_degrees);
+    EXPECT_EQ(r.metadata, t.metadata);
+    EXPECT_EQ(r.time, t.time);
+    EXPECT_EQ(r.values.topRows(3), t.values.topRows(3));
+    EXPECT_TRUE(std::isnan(r.values(3, 2)));
+  }
+  WriteCsv(dir / "plain.csv", t);
+  EXPECT_FALSE(ReadCsv(dir / "plain.csv").in_degrees);  // no comment lines by default
+}
+
+TEST(Csv, RealTableWithATextColumnIsRejectedByName) {
+  MOTID_SHARED_FILE_OR_SKIP(
+      path, "data/mocap/opensim-gait2354-subject01/reference/ik_marker_errors_recomputed.csv");
+  EXPECT_TRUE(testing::ThrowsErrorWith([&] { ReadCsv(path); },
+                                       {path.string() + ":2:", "worst_marker", "R.Acromium"}));
+}
+
+TEST(Csv, RejectsBadFilesNamingLineAndColumn) {
+  struct Case {
+    std::string what, text;
+    std::vector<std::string> expected;
+  };
+  const std::vector<Case> cases = {
+      {"empty", "", {"mem.csv", "header"}},
+      {"only comments", "# x=1\n", {"mem.csv", "header"}},
+      {"empty label", "time,,b\n", {"mem.csv:1:", "column 2"}},
+      {"duplicate label", "time,a,a\n", {"mem.csv:1:", "a:", "twice"}},
+      {"text cell", "time,a\n0,abc\n", {"mem.csv:2:", "a", "abc"}},
+      {"infinite", "time,a\n0,-inf\n", {"mem.csv:2:", "a"}},
+      {"time missing", "time,a\n,1\n", {"mem.csv:2:", "time"}},
+      {"long row", "time,a\n0,1,2\n", {"mem.csv:2:", "row", "3 cells"}},
+      {"short row", "time,a,b\n0,1\n", {"mem.csv:2:", "row", "2 cells"}},
+      {"open quote", "time,\"a\n", {"mem.csv:1:", "quote"}},
+      {"after quote", "time,\"a\"x\n", {"mem.csv:1:", "after the closing quote"}},
+      {"bad inDegrees", "# inDegrees=perhaps\ntime\n", {"mem.csv:1:", "inDegrees"}},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.what);
+    EXPECT_TRUE(testing::ThrowsErrorWith([&] { Parse(c.text); }, c.expected));
+  }
+  EXPECT_THROW(Parse("time\n", {.delimiter = '"'}), Error);
+}
+
+TEST(Csv, EveryTruncationAndByteFlipEndsCleanly) {
+  std::ostringstream out;
+  WriteCsv(out, MakeTable(), {.write_comments = true});
+  const std::string text = out.str();
+  for (std::size_t n = 0; n < text.size(); ++n)
+    ASSERT_TRUE(testing::ReturnsOrThrowsError([&] { Parse(text.substr(0, n)); })) << n;
+  std::string flipped = text;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    flipped[i] = static_cast<char>(flipped[i] ^ 0x0c);
+    ASSERT_TRUE(testing::ReturnsOrThrowsError([&] { Parse(flipped); })) << i;
+    flipped[i] = text[i];
+  }
+}
+
+}  // namespace
+}  // namespace motid

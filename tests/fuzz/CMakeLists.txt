@@ -1,0 +1,55 @@
+# libFuzzer harnesses for the motid io readers (TRC, C3D, marker-set YAML, MOT/STO, CSV).
+#
+# Standalone, as tools/fuzz builds them (clang only):
+#   cmake -S tests/fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++
+# Inside the main build: add_subdirectory(fuzz) to tests/CMakeLists.txt and configure with
+# -DMOTID_BUILD_FUZZERS=ON and a clang compiler.
+#
+# The io sources are compiled here once more, instrumented for coverage and with AddressSanitizer
+# and UndefinedBehaviorSanitizer, so the harnesses do not depend on how the main build is set up.
+cmake_minimum_required(VERSION 3.22)
+
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
+  project(motid_fuzz LANGUAGES CXX)
+  set(CMAKE_CXX_STANDARD 20)
+  set(CMAKE_CXX_STANDARD_REQUIRED ON)
+  set(CMAKE_CXX_EXTENSIONS OFF)
+  if(NOT CMAKE_BUILD_TYPE)
+    set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+  endif()
+  option(MOTID_BUILD_FUZZERS "Build the libFuzzer harnesses (clang only)" ON)
+  find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+else()
+  option(MOTID_BUILD_FUZZERS "Build the libFuzzer harnesses (clang only)" OFF)
+endif()
+
+if(NOT MOTID_BUILD_FUZZERS)
+  return()
+endif()
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "MOTID_BUILD_FUZZERS needs clang (libFuzzer); configure with "
+                      "-DCMAKE_CXX_COMPILER=clang++")
+endif()
+find_package(yaml-cpp REQUIRED)
+
+get_filename_component(motid_root "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
+set(io_dir "${motid_root}/libs/io")
+file(GLOB io_sources CONFIGURE_DEPENDS "${io_dir}/src/*.cc")
+
+set(sanitizers address,undefined)
+add_library(motid_io_fuzz STATIC ${io_sources})
+# io needs only headers from model (motid/model/error.h) and spatial (motid/spatial/types.h).
+target_include_directories(motid_io_fuzz PUBLIC "${io_dir}/include"
+  "${motid_root}/libs/model/include" "${motid_root}/libs/spatial/include"
+  PRIVATE "${io_dir}/src")
+target_link_libraries(motid_io_fuzz PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
+target_compile_options(motid_io_fuzz PRIVATE -fsanitize=fuzzer-no-link,${sanitizers}
+  -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+
+foreach(reader trc c3d marker_set opensim_table csv)
+  add_executable(fuzz_${reader} ${reader}_fuzzer.cc)
+  target_link_libraries(fuzz_${reader} PRIVATE motid_io_fuzz)
+  target_compile_options(fuzz_${reader} PRIVATE -fsanitize=fuzzer,${sanitizers}
+    -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  target_link_options(fuzz_${reader} PRIVATE -fsanitize=fuzzer,${sanitizers})
+endforeach()
