@@ -111,6 +111,18 @@ void BM_TorqueRowAutoDiff(benchmark::State& st) {
   st.SetLabel(model.name());
 }
 
+// The O(N) preparation alone (shared by every Jacobian).
+void BM_JacobianTerms(benchmark::State& st) {
+  const Model model = BenchmarkModel(st.range(0));
+  const testing::State s = testing::RandomState(model, 1);
+  Data data(model);
+  for (auto _ : st) {
+    ComputeJacobianTerms(model, s.q, s.qd, s.qdd, JacobianTermsKind::kDynamics, &data);
+    benchmark::DoNotOptimize(data.F.data());
+  }
+  st.SetLabel(model.name());
+}
+
 void BM_TorqueJacobianFull(benchmark::State& st) {
   const Model model = BenchmarkModel(st.range(0));
   const testing::State s = testing::RandomState(model, 1);
@@ -131,6 +143,7 @@ BENCHMARK(BM_TorqueRowCmtm)->MOTID_FIG2_SIZES;
 BENCHMARK(BM_TorqueRowClassical)->MOTID_FIG2_SIZES;
 BENCHMARK(BM_TorqueRowFiniteDifference)->MOTID_FIG2_SIZES;
 BENCHMARK(BM_TorqueRowAutoDiff)->MOTID_FIG2_SIZES;
+BENCHMARK(BM_JacobianTerms)->Arg(25)->Arg(50)->Arg(100)->Arg(200)->Arg(0);
 BENCHMARK(BM_TorqueJacobianFull)->Arg(25)->Arg(50)->Arg(100)->Arg(200)->Arg(0);
 
 }  // namespace

@@ -16,3 +16,25 @@ add_library(motid_autodiff_support INTERFACE)
 add_library(motid::autodiff_support ALIAS motid_autodiff_support)
 target_include_directories(motid_autodiff_support INTERFACE support)
 target_link_libraries(motid_autodiff_support INTERFACE motid::model Ceres::ceres)
+
+# ---- the motid command (tests/app_test.cc) and the installed package (tests/install/) ----
+if(TARGET motid)
+  find_package(yaml-cpp REQUIRED)
+  motid_add_test(app_test SOURCES app_test.cc DEPS motid::cmtm yaml-cpp LABELS app)
+  target_compile_definitions(app_test PRIVATE MOTID_APP_PATH="$<TARGET_FILE:motid>"
+                                              MOTID_PROJECT_VERSION="${PROJECT_VERSION}")
+  add_dependencies(app_test motid)
+endif()
+
+add_test(NAME install_consumer
+  COMMAND "${CMAKE_COMMAND}"
+          "-DMOTID_BUILD_DIR=${PROJECT_BINARY_DIR}"
+          "-DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer"
+          "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test"
+          "-DGENERATOR=${CMAKE_GENERATOR}"
+          "-DCXX_COMPILER=${CMAKE_CXX_COMPILER}"
+          "-DBUILD_TYPE=${CMAKE_BUILD_TYPE}"
+          "-DCOMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}"
+          "-DSANITIZE=${MOTID_SANITIZE}"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.cmake")
+set_tests_properties(install_consumer PROPERTIES LABELS install TIMEOUT 600)

@@ -1,0 +1,92 @@
+// motid: one command with subcommands, each in its own file (docs/apps.md).
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "common.h"
+#include "eval_command.h"
+#include "jacobian_command.h"
+#include "version.h"
+
+namespace motid::app {
+namespace {
+
+// The subcommand registry: a new subcommand adds its file and one line here.
+constexpr Subcommand kSubcommands[] = {
+    {"eval", "kinematics and dynamics of a built-in model at one state (q, qd, qdd)",
+     &AddEvalCommand},
+    {"jacobian", "an analytical Jacobian (torques, joint or link forces, link motion) at one state",
+     &AddJacobianCommand},
+};
+
+void PrintError(std::string_view prefix, std::string_view message) {
+  std::cerr << prefix << ": error: " << message << '\n';
+}
+
+int Main(int argc, char** argv) {
+  CLI::App app("motid: motion identification and optimization of robots and human skeletons",
+               "motid");
+  app.set_version_flag("--version", "motid " + std::string(kVersion));
+  app.require_subcommand(1);
+  app.footer("Exit status: 0 success, 1 the computation failed, 2 bad input.");
+
+  struct Registered {
+    std::string_view name;
+    CLI::App* command;
+    SubcommandAction action;
+  };
+  std::vector<Registered> registered;
+  for (const Subcommand& sub : kSubcommands) {
+    CLI::App* command = app.add_subcommand(std::string(sub.name), std::string(sub.summary));
+    registered.push_back({sub.name, command, sub.add(command)});
+  }
+
+  // CLI11 reports a mistyped subcommand only as "A subcommand is required"; name it instead.
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string names;
+    bool known = false;
+    for (const Subcommand& sub : kSubcommands) {
+      known = known || sub.name == argv[1];
+      names += (names.empty() ? "" : ", ") + std::string(sub.name);
+    }
+    if (!known) {
+      PrintError("motid", "unknown subcommand '" + std::string(argv[1]) + "' (one of: " + names +
+                              "; see 'motid --help')");
+      return kExitBadInput;
+    }
+  }
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {  // --help, --version
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    const std::vector<CLI::App*> chosen = app.get_subcommands();
+    const std::string prefix = chosen.empty() ? "motid" : "motid " + chosen.front()->get_name();
+    PrintError(prefix, std::string(e.what()) + " (see '" + prefix + " --help')");
+    return kExitBadInput;
+  }
+
+  for (const Registered& r : registered) {
+    if (!r.command->parsed()) continue;
+    const std::string prefix = "motid " + std::string(r.name);
+    try {
+      return r.action();
+    } catch (const Error& e) {
+      PrintError(prefix, e.what());
+      return kExitBadInput;
+    } catch (const std::exception& e) {
+      PrintError(prefix, e.what());
+      return kExitFailure;
+    }
+  }
+  return kExitBadInput;  // unreachable: require_subcommand(1) guarantees a parsed subcommand
+}
+
+}  // namespace
+}  // namespace motid::app
+
+int main(int argc, char** argv) { return motid::app::Main(argc, argv); }
