@@ -104,25 +104,47 @@ void ForwardPass(const Model& model, const double* q, const double* qd, const do
     const int iv = model.link(i).idx_v;
     Transform& rel = data->pose_rel[i];
     RelativePose(model, i, q + iv, &rel);
-    double* psi = data->psi.data() + iv;
-    double* psidot = data->psidot.data() + iv;
-    JointVelocity(model, i, q + iv, qd + iv, qdd + iv, psi, psidot);
-    const Vector6 v_rel = ApplyK(model, i, psi);
-    const Vector6 vdot_rel = ApplyK(model, i, psidot);
-    data->v_rel[i] = v_rel;
-    data->vdot_rel[i] = vdot_rel;
     const int p = model.parent(i);
+    if constexpr (kWorldPoses) data->pose[i] = p < 0 ? rel : data->pose[p] * rel;
     Vector6& v = data->v[i];
     Vector6& vdot = data->vdot[i];
-    if (p < 0) {
-      if constexpr (kWorldPoses) data->pose[i] = rel;
-      v = v_rel;
-      vdot = rel.ActInverse(vdot0) + vdot_rel;
+    const Vector6& vp_parent = p < 0 ? Vector6::Zero().eval() : data->v[p];
+    const Vector6& ap_parent = p < 0 ? vdot0 : data->vdot[p];
+    if (model.joint_type(i) == JointType::kRevolute) {
+      // K = [0; a]: v = A^-1 v_p + [0; a qd], vdot = A^-1 vdot_p + (A^-1 v_p) . [0; a qd] +
+      // [0; a qdd] (Eqs. 46, 48) with 3-vector operations only.
+      const Vector3& a = model.joint_axis(i);
+      data->psi[iv] = qd[iv];
+      data->psidot[iv] = qdd[iv];
+      const Vector3 w_rel = a * qd[iv];
+      const Matrix3& R = rel.R;
+      const Vector3 x_lin =
+          R.transpose() * (vp_parent.head<3>() - rel.p.cross(vp_parent.tail<3>()));
+      const Vector3 x_ang = R.transpose() * vp_parent.tail<3>();
+      const Vector3 y_lin =
+          R.transpose() * (ap_parent.head<3>() - rel.p.cross(ap_parent.tail<3>()));
+      const Vector3 y_ang = R.transpose() * ap_parent.tail<3>();
+      v.head<3>() = x_lin;
+      v.tail<3>() = x_ang + w_rel;
+      vdot.head<3>() = y_lin + x_lin.cross(w_rel);
+      vdot.tail<3>() = y_ang + x_ang.cross(w_rel) + a * qdd[iv];
+      Vector6& v_rel = data->v_rel[i];
+      v_rel.head<3>().setZero();
+      v_rel.tail<3>() = w_rel;
+      Vector6& vdot_rel = data->vdot_rel[i];
+      vdot_rel.head<3>().setZero();
+      vdot_rel.tail<3>() = a * qdd[iv];
     } else {
-      if constexpr (kWorldPoses) data->pose[i] = data->pose[p] * rel;
-      const Vector6 vp = rel.ActInverse(data->v[p]);                             // A^-1 v_p
-      v = vp + v_rel;                                                            // Eq. 46
-      vdot = rel.ActInverse(data->vdot[p]) + MotionCross(vp, v_rel) + vdot_rel;  // Eq. 48
+      double* psi = data->psi.data() + iv;
+      double* psidot = data->psidot.data() + iv;
+      JointVelocity(model, i, q + iv, qd + iv, qdd + iv, psi, psidot);
+      const Vector6 v_rel = ApplyK(model, i, psi);
+      const Vector6 vdot_rel = ApplyK(model, i, psidot);
+      data->v_rel[i] = v_rel;
+      data->vdot_rel[i] = vdot_rel;
+      const Vector6 vp = rel.ActInverse(vp_parent);                          // A^-1 v_p
+      v = vp + v_rel;                                                        // Eq. 46
+      vdot = rel.ActInverse(ap_parent) + MotionCross(vp, v_rel) + vdot_rel;  // Eq. 48
     }
     if constexpr (kForces) {
       data->f[i] = RigidBodyForce(model.link(i).inertia, v, vdot);  // Eq. 13
