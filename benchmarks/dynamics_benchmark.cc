@@ -2,18 +2,17 @@
 // the humanoid-like tree, with Orocos KDL's ChainIdSolver_RNE on the same chains in the same run.
 #include <benchmark/benchmark.h>
 
-#include <kdl/chainidsolver_recursive_newton_euler.hpp>
-
-#include "motid/cmtm/inverse_dynamics.h"
+#include "benchmark_common.h"
 #include "motid/cmtm/kinematics.h"
 #include "motid/model/builders.h"
-#include "motid/testing/kdl_chain.h"
 #include "motid/testing/random_state.h"
 
 namespace motid {
 namespace {
 
-Model BenchmarkModel(int n) { return n == 0 ? MakeHumanoid() : MakeSerialRevoluteChain(n, 1); }
+using bench::BenchmarkModel;
+using bench::BM_InverseDynamics;
+using bench::BM_InverseDynamicsKdl;
 
 void BM_ForwardKinematicsRecursion(benchmark::State& st) {
   const Model model = BenchmarkModel(st.range(0));
@@ -33,35 +32,6 @@ void BM_ForwardKinematicsCmtmProduct(benchmark::State& st) {
   for (auto _ : st) {
     ComputeForwardKinematicsByCmtm(model, s.q, s.qd, s.qdd, &data);
     benchmark::DoNotOptimize(data.vdot.back());
-  }
-  st.SetLabel(model.name());
-}
-
-void BM_InverseDynamics(benchmark::State& st) {
-  const Model model = BenchmarkModel(st.range(0));
-  const testing::State s = testing::RandomState(model, 1);
-  Data data(model);
-  for (auto _ : st) {
-    ComputeInverseDynamics(model, s.q, s.qd, s.qdd, &data);
-    benchmark::DoNotOptimize(data.tau.data());
-  }
-  st.SetLabel(model.name());
-}
-
-void BM_InverseDynamicsKdl(benchmark::State& st) {
-  const Model model = BenchmarkModel(st.range(0));
-  const testing::State s = testing::RandomState(model, 1);
-  const KDL::Chain chain = testing::ToKdlChain(model);
-  KDL::ChainIdSolver_RNE solver(chain, KDL::Vector(0, 0, -9.81));
-  const int n = model.nv();
-  KDL::JntArray q(n), qd(n), qdd(n), tau(n);
-  q.data = s.q;
-  qd.data = s.qd;
-  qdd.data = s.qdd;
-  KDL::Wrenches f_ext(chain.getNrOfSegments(), KDL::Wrench::Zero());
-  for (auto _ : st) {
-    solver.CartToJnt(q, qd, qdd, f_ext, tau);
-    benchmark::DoNotOptimize(tau.data.data());
   }
   st.SetLabel(model.name());
 }

@@ -4,8 +4,7 @@
 // humanoid-like tree; inverse dynamics (motid and KDL) in the same run for the ratios.
 #include <benchmark/benchmark.h>
 
-#include <kdl/chainidsolver_recursive_newton_euler.hpp>
-
+#include "benchmark_common.h"
 #include "motid/cmtm/classical_derivatives.h"
 #include "motid/cmtm/inverse_dynamics.h"
 #include "motid/cmtm/jacobians.h"
@@ -17,37 +16,9 @@
 namespace motid {
 namespace {
 
-// Arg 0 selects the humanoid-like tree, N > 0 a serial revolute chain of N joints.
-Model BenchmarkModel(int n) { return n == 0 ? MakeHumanoid() : MakeSerialRevoluteChain(n, 1); }
-
-void BM_InverseDynamics(benchmark::State& st) {
-  const Model model = BenchmarkModel(st.range(0));
-  const testing::State s = testing::RandomState(model, 1);
-  Data data(model);
-  for (auto _ : st) {
-    ComputeInverseDynamics(model, s.q, s.qd, s.qdd, &data);
-    benchmark::DoNotOptimize(data.tau.data());
-  }
-  st.SetLabel(model.name());
-}
-
-void BM_InverseDynamicsKdl(benchmark::State& st) {
-  const Model model = BenchmarkModel(st.range(0));
-  const testing::State s = testing::RandomState(model, 1);
-  const KDL::Chain chain = testing::ToKdlChain(model);
-  KDL::ChainIdSolver_RNE solver(chain, KDL::Vector(0, 0, -9.81));
-  const int n = model.nv();
-  KDL::JntArray q(n), qd(n), qdd(n), tau(n);
-  q.data = s.q;
-  qd.data = s.qd;
-  qdd.data = s.qdd;
-  KDL::Wrenches f_ext(chain.getNrOfSegments(), KDL::Wrench::Zero());
-  for (auto _ : st) {
-    solver.CartToJnt(q, qd, qdd, f_ext, tau);
-    benchmark::DoNotOptimize(tau.data.data());
-  }
-  st.SetLabel(model.name());
-}
+using bench::BenchmarkModel;
+using bench::BM_InverseDynamics;
+using bench::BM_InverseDynamicsKdl;
 
 // One torque row (joint 1) with respect to all (q, qd, qdd).
 void BM_TorqueRowCmtm(benchmark::State& st) {

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
@@ -369,6 +370,26 @@ TEST_F(AppTest, JacobianBadInput) {
   ExpectBadInput(Run({"jacobian", "--model", "serial3", "--wrt", "q"}), {"--wrt"});
   ExpectBadInput(Run({"jacobian", "--model", "serial3", "--q", "1,2"}), {"--q", "3"});
   ExpectBadInput(Run({"jacobian", "--model", "missing.urdf"}), {"--model", "missing.urdf"});
+}
+
+}  // namespace
+}  // namespace motid
+
+namespace motid {
+namespace {
+
+TEST_F(AppTest, EvalAndJacobianReadUrdf) {
+  const char* root = std::getenv("MOTID_SOURCE_DIR");
+  ASSERT_NE(root, nullptr);
+  const std::string urdf = (fs::path(root) / "data" / "models" / "arm6.urdf").string();
+  const RunResult eval = Run({"eval", "--model", urdf, "--format", "json"});
+  ASSERT_EQ(eval.exit_code, 0) << eval.err;
+  EXPECT_EQ(YAML::Load(eval.out)["model"]["nv"].as<int>(), 6);
+  const RunResult jac =
+      Run({"jacobian", "--model", urdf, "--of", "link-motion", "--link", "tool0"});
+  ASSERT_EQ(jac.exit_code, 0) << jac.err;
+  EXPECT_EQ(CountLines(jac.out), 19);
+  ExpectBadInput(Run({"eval", "--model", (dir_ / "none.urdf").string()}), {"--model", "none.urdf"});
 }
 
 }  // namespace

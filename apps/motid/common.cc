@@ -1,5 +1,7 @@
 #include "common.h"
 
+#include "motid/model/urdf.h"
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -254,6 +256,17 @@ std::string FormatShortest(double x) {
   char buffer[64];
   const auto [ptr, ec] = std::to_chars(buffer, buffer + sizeof(buffer), x);
   return std::string(buffer, ec == std::errc() ? ptr : buffer);
+}
+
+Model LoadModel(const std::string& spec, const std::string& what) {
+  if (spec.size() > 5 && spec.compare(spec.size() - 5, 5, ".urdf") == 0) {
+    try {
+      return ReadUrdf(spec);
+    } catch (const Error& e) {
+      throw Error(what + ": " + e.what());
+    }
+  }
+  return MakeBuiltinModel(spec, what);
 }
 
 }  // namespace motid::app

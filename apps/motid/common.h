@@ -71,6 +71,9 @@ void CheckSize(const VectorX& values, int expected, std::string_view what, std::
 /// "random:N:SEED" (a random tree of N links from MakeRandomTree).
 Model MakeBuiltinModel(std::string_view spec, std::string_view what);
 
+/// A model from a URDF file (a path ending in .urdf) or a built-in model (MakeBuiltinModel).
+Model LoadModel(const std::string& spec, const std::string& what);
+
 /// The accepted model names, for help texts and error messages.
 inline constexpr std::string_view kModelSpecHelp = "spherical5, humanoid, serialN or random:N:SEED";
 

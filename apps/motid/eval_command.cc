@@ -232,7 +232,7 @@ EvalRequest ResolveRequest(const EvalArgs& args) {
     throw Error("--model: no model given (pass --model or set 'model' in the config; one of " +
                 std::string(kModelSpecHelp) + ")");
   }
-  request.model = MakeBuiltinModel(request.model_spec, model_what);
+  request.model = LoadModel(request.model_spec, model_what);
   const int nv = request.model.nv();
   const std::string reason = "nv of model " + request.model_spec;
 
@@ -295,7 +295,9 @@ SubcommandAction AddEvalCommand(CLI::App* command) {
   auto args = std::make_shared<EvalArgs>();
   AddCommonOptions(command, &args->common);
   args->model_option =
-      command->add_option("--model", args->model, "built-in model: " + std::string(kModelSpecHelp))
+      command
+          ->add_option("--model", args->model,
+                       "a URDF file or a built-in model: " + std::string(kModelSpecHelp))
           ->type_name("NAME");
   const std::string list_help = " (nv comma-separated numbers; default zeros)";
   args->q_option =

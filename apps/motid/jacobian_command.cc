@@ -11,7 +11,6 @@
 #include <CLI/CLI.hpp>
 
 #include "motid/cmtm/jacobians.h"
-#include "motid/model/urdf.h"
 
 namespace motid::app {
 namespace {
@@ -38,17 +37,6 @@ struct Request {
   bool json = false;
   std::string out_dir;
 };
-
-Model LoadModel(const std::string& spec, const std::string& what) {
-  if (spec.size() > 5 && spec.substr(spec.size() - 5) == ".urdf") {
-    try {
-      return ReadUrdf(spec);
-    } catch (const Error& e) {
-      throw Error(what + ": " + e.what());
-    }
-  }
-  return MakeBuiltinModel(spec, what);
-}
 
 Of ParseOf(const std::string& text, const std::string& what) {
   if (text == "torque") return Of::kTorque;
@@ -130,14 +118,20 @@ Request Resolve(const JacobianArgs& args) {
   if (r.of == Of::kTorqueRow && r.link >= 0 && r.model.link(r.link).nv == 0)
     throw Error("--link: joint of link '" + r.model.link(r.link).name + "' is fixed (no torque)");
   if (const auto wrt = text(args.wrt_option, args.wrt, "wrt", &what)) {
-    if (*wrt == "coordinates") r.vars = JacobianVariables::kCoordinates;
-    else if (*wrt == "tangent") r.vars = JacobianVariables::kTangent;
-    else throw Error(what + ": '" + *wrt + "' is not one of coordinates, tangent");
+    if (*wrt == "coordinates")
+      r.vars = JacobianVariables::kCoordinates;
+    else if (*wrt == "tangent")
+      r.vars = JacobianVariables::kTangent;
+    else
+      throw Error(what + ": '" + *wrt + "' is not one of coordinates, tangent");
   }
   if (const auto f = text(args.format_option, args.format, "format", &what)) {
-    if (*f == "csv") r.json = false;
-    else if (*f == "json") r.json = true;
-    else throw Error(what + ": '" + *f + "' is not one of csv, json");
+    if (*f == "csv")
+      r.json = false;
+    else if (*f == "json")
+      r.json = true;
+    else
+      throw Error(what + ": '" + *f + "' is not one of csv, json");
   }
   r.out_dir = args.common.out_dir;
   if (!r.out_dir.empty()) PrepareOutputDirectory(r.out_dir, "--out");
@@ -188,8 +182,12 @@ std::vector<std::string> RowNames(const Request& r) {
       six("dv");
       six("dvdot");
       break;
-    case Of::kLinkForce: six("df"); break;
-    case Of::kJointForce: six("df_joint"); break;
+    case Of::kLinkForce:
+      six("df");
+      break;
+    case Of::kJointForce:
+      six("df_joint");
+      break;
   }
   return out;
 }
@@ -285,18 +283,18 @@ int Run(Request r) {
 SubcommandAction AddJacobianCommand(CLI::App* command) {
   auto args = std::make_shared<JacobianArgs>();
   AddCommonOptions(command, &args->common);
-  args->model_option = command
-                           ->add_option("--model", args->model,
-                                        "a URDF file or a built-in model: " +
-                                            std::string(kModelSpecHelp))
-                           ->type_name("MODEL");
+  args->model_option =
+      command
+          ->add_option("--model", args->model,
+                       "a URDF file or a built-in model: " + std::string(kModelSpecHelp))
+          ->type_name("MODEL");
   const std::string list_help = " (nv comma-separated numbers; default zeros)";
-  args->q_option = command->add_option("--q", args->q, "joint coordinates" + list_help)
-                       ->type_name("LIST");
-  args->qd_option = command->add_option("--qd", args->qd, "joint velocities" + list_help)
-                        ->type_name("LIST");
-  args->qdd_option = command->add_option("--qdd", args->qdd, "joint accelerations" + list_help)
-                         ->type_name("LIST");
+  args->q_option =
+      command->add_option("--q", args->q, "joint coordinates" + list_help)->type_name("LIST");
+  args->qd_option =
+      command->add_option("--qd", args->qd, "joint velocities" + list_help)->type_name("LIST");
+  args->qdd_option =
+      command->add_option("--qdd", args->qdd, "joint accelerations" + list_help)->type_name("LIST");
   args->of_option =
       command
           ->add_option("--of", args->of,
@@ -318,7 +316,8 @@ SubcommandAction AddJacobianCommand(CLI::App* command) {
       "Columns: 3*nv, ordered [q | qd | qdd], each block in coordinate order, named "
       "'q:<joint>[k]'. Rows: tau:<joint> for torques; dalpha.*, dv.*, dvdot.* ([linear; angular], "
       "link frame) for link motion; df.* or df_joint.* ([force; moment], link frame) for forces. "
-      "Torques and forces include gravity. With --out DIR also writes DIR/jacobian.csv (or .json).");
+      "Torques and forces include gravity. With --out DIR also writes DIR/jacobian.csv (or "
+      ".json).");
   return [args] { return Run(Resolve(*args)); };
 }
 

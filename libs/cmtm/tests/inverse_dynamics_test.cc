@@ -8,16 +8,10 @@
 #include "motid/spatial/so3.h"
 #include "motid/testing/malloc_counter.h"
 #include "motid/testing/random_state.h"
+#include "motid/testing/test_models.h"
 
 namespace motid {
 namespace {
-
-std::vector<Model> TestModels() {
-  std::vector<Model> models = {MakeSpherical5Arm(), MakeHumanoid(), MakeSerialRevoluteChain(8, 2)};
-  for (int seed = 1; seed <= 10; ++seed)
-    models.push_back(MakeRandomTree(9, seed, {.free_base = seed % 2 == 0, .allow_fixed = true}));
-  return models;
-}
 
 // Total energy KE + PE along q(t) = q0 + t qd0 + t^2/2 qdd0.
 double Energy(const Model& model, const VectorX& q, const VectorX& qd, Data* d) {
@@ -34,7 +28,7 @@ double Energy(const Model& model, const VectorX& q, const VectorX& qd, Data* d) 
 
 // sum_j psi_j . tau_j = d(KE + PE)/dt: tau is dual to psi (for rotation vectors, not to qd).
 TEST(InverseDynamics, PowerBalance) {
-  for (const Model& model : TestModels()) {
+  for (const Model& model : testing::MixedTestModels()) {
     const testing::State s = testing::RandomState(model, 5);
     Data d(model);
     const VectorX tau = ComputeInverseDynamics(model, s.q, s.qd, s.qdd, &d);

@@ -7,19 +7,13 @@
 #include "motid/spatial/motion.h"
 #include "motid/spatial/so3.h"
 #include "motid/testing/random_state.h"
+#include "motid/testing/test_models.h"
 
 namespace motid {
 namespace {
 
-std::vector<Model> TestModels() {
-  std::vector<Model> models = {MakeSpherical5Arm(), MakeHumanoid(), MakeSerialRevoluteChain(8, 2)};
-  for (int seed = 1; seed <= 10; ++seed)
-    models.push_back(MakeRandomTree(9, seed, {.free_base = seed % 2 == 0, .allow_fixed = true}));
-  return models;
-}
-
 TEST(ForwardKinematics, CmtmChainProductEqualsRecursion) {
-  for (const Model& model : TestModels()) {
+  for (const Model& model : testing::MixedTestModels()) {
     const testing::State s = testing::RandomState(model, 7);
     Data a(model), b(model);
     ComputeForwardKinematics(model, s.q, s.qd, s.qdd, &a);
@@ -44,7 +38,7 @@ TEST(ForwardKinematics, PoseOnlyMatchesFullPass) {
 
 // Along q(t) = q0 + t qd0 + t^2/2 qdd0: [v_i.] = A_i^-1 dA_i/dt and vdot_i = dv_i/dt.
 TEST(ForwardKinematics, VelocityAndAccelerationAreTimeDerivatives) {
-  for (const Model& model : TestModels()) {
+  for (const Model& model : testing::MixedTestModels()) {
     const testing::State s = testing::RandomState(model, 11);
     auto state_at = [&](double t, Data* d) {
       const VectorX q = s.q + t * s.qd + 0.5 * t * t * s.qdd;
