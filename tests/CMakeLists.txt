@@ -38,3 +38,14 @@ add_test(NAME install_consumer
           "-DSANITIZE=${MOTID_SANITIZE}"
           -P "${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.cmake")
 set_tests_properties(install_consumer PROPERTIES LABELS install TIMEOUT 600)
+
+# The io readers' libFuzzer harnesses (tests/fuzz, built by tools/fuzz with clang), 20 s each.
+# Label `fuzz`: tools/test runs it only with --fuzz.
+find_program(MOTID_CLANGXX clang++)
+if(MOTID_CLANGXX)
+  add_test(NAME fuzz_readers
+           COMMAND "${PROJECT_SOURCE_DIR}/tools/fuzz" 20
+           WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+  set_tests_properties(fuzz_readers PROPERTIES LABELS fuzz TIMEOUT 900
+                       ENVIRONMENT "MOTID_FUZZ_BUILD_DIR=${PROJECT_BINARY_DIR}/fuzz")
+endif()
