@@ -20,7 +20,7 @@ target_link_libraries(motid_autodiff_support INTERFACE motid::model Ceres::ceres
 # ---- the motid command (tests/app_test.cc) and the installed package (tests/install/) ----
 if(TARGET motid)
   find_package(yaml-cpp REQUIRED)
-  motid_add_test(app_test SOURCES app_test.cc DEPS motid::cmtm yaml-cpp LABELS app)
+  motid_add_test(app_test SOURCES app_test.cc DEPS motid::cmtm motid::io yaml-cpp LABELS app)
   target_compile_definitions(app_test PRIVATE MOTID_APP_PATH="$<TARGET_FILE:motid>"
                                               MOTID_PROJECT_VERSION="${PROJECT_VERSION}")
   add_dependencies(app_test motid)

@@ -20,6 +20,8 @@
 #include "motid/cmtm/inverse_dynamics.h"
 #include "motid/cmtm/jacobians.h"
 #include "motid/cmtm/kinematics.h"
+#include "motid/io/marker_trajectories.h"
+#include "motid/io/trc.h"
 #include "motid/model/builders.h"
 
 namespace motid {
@@ -390,6 +392,56 @@ TEST_F(AppTest, EvalAndJacobianReadUrdf) {
   ASSERT_EQ(jac.exit_code, 0) << jac.err;
   EXPECT_EQ(CountLines(jac.out), 19);
   ExpectBadInput(Run({"eval", "--model", (dir_ / "none.urdf").string()}), {"--model", "none.urdf"});
+}
+
+}  // namespace
+}  // namespace motid
+
+namespace motid {
+namespace {
+
+TEST_F(AppTest, ConvertTrcCsvRoundTripAndBadInput) {
+  MarkerTrajectories m;
+  m.labels = {"RASI", "LASI"};
+  m.rate = 100.0;
+  m.time = VectorX::LinSpaced(5, 0.0, 0.04);
+  m.positions = MatrixX::Random(5, 6);
+  m.positions.row(2).segment<3>(3).setConstant(std::nan(""));  // a gap
+  const fs::path trc = dir_ / "in.trc", csv = dir_ / "m.csv", back = dir_ / "back.trc";
+  WriteTrc(trc, m);
+  ASSERT_EQ(Run({"convert", trc.string(), csv.string(), "--units", "cm"}).exit_code, 0);
+  const RunResult r = Run({"convert", csv.string(), back.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const MarkerTrajectories b = ReadTrc(back);
+  ASSERT_EQ(b.labels, m.labels);
+  EXPECT_TRUE(b.IsMissing(2, 1));
+  EXPECT_FALSE(b.IsMissing(2, 0));
+  for (int f = 0; f < 5; ++f) {
+    for (int k = 0; k < 2; ++k) {
+      if (!m.IsMissing(f, k)) {
+        EXPECT_LT((b.Position(f, k) - m.Position(f, k)).norm(), 1e-9);
+      }
+    }
+  }
+  ExpectBadInput(Run({"convert", (dir_ / "none.c3d").string(), trc.string()}), {"none.c3d"});
+  ExpectBadInput(Run({"convert", trc.string(), (dir_ / "x.json").string()}), {"x.json"});
+  ExpectBadInput(Run({"convert", trc.string(), csv.string(), "--units", "inch"}), {"--units"});
+}
+
+TEST_F(AppTest, ConvertC3dOfTheSharedWalkingTrial) {
+  const char* root = std::getenv("MOTID_SOURCE_DIR");
+  ASSERT_NE(root, nullptr);
+  const char* shared = std::getenv("MOTID_SHARED");
+  const fs::path c3d = (shared ? fs::path(shared) : fs::path(root) / ".." / "shared") / "data" /
+                       "mocap" / "opensim-c3d-walking5" / "walking5.c3d";
+  if (!fs::exists(c3d)) GTEST_SKIP() << "shared data file " << c3d << " not found";
+  const fs::path trc = dir_ / "walking5.trc";
+  const RunResult r = Run({"convert", c3d.string(), trc.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const MarkerTrajectories m = ReadTrc(trc);
+  EXPECT_EQ(m.num_frames(), 1103);
+  EXPECT_EQ(m.num_markers(), 40);
+  EXPECT_DOUBLE_EQ(m.rate, 250.0);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "common.h"
+#include "convert_command.h"
 #include "eval_command.h"
 #include "jacobian_command.h"
 #include "version.h"
@@ -18,6 +19,8 @@ namespace {
 constexpr Subcommand kSubcommands[] = {
     {"eval", "kinematics and dynamics of a built-in model at one state (q, qd, qdd)",
      &AddEvalCommand},
+    {"convert", "marker and trajectory files between C3D, TRC, MOT/STO and CSV, by extension",
+     &AddConvertCommand},
     {"jacobian", "an analytical Jacobian (torques, joint or link forces, link motion) at one state",
      &AddJacobianCommand},
 };
