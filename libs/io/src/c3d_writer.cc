@@ -155,7 +155,7 @@ std::vector<std::uint8_t> EncodeC3d(const C3dData& data, const C3dWriteOptions& 
     for (int c = 0; c < channels; ++c) {
       if (!a.values.col(c).allFinite())
         Fail("analog channel '" + a.labels[c] + "' holds NaN or infinity (integer storage)");
-      const double v = a.values.col(c).cwiseAbs().maxCoeff();
+      const double v = a.values.rows() > 0 ? a.values.col(c).cwiseAbs().maxCoeff() : 0.0;
       analog_scale[c] = v > 0.0 ? std::max(v / 32000.0, kMinScale) : 1.0;
     }
   } else if (options.processor == C3dProcessor::kDec && !a.values.allFinite()) {

@@ -1,5 +1,7 @@
 #include "motid/io/trc.h"
 
+#include <algorithm>
+
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -236,8 +238,8 @@ void WriteTrc(std::ostream& out, const MarkerTrajectories& markers, std::string_
   out << rate << "\t" << internal::FormatShortest(options.camera_rate.value_or(markers.rate))
       << "\t" << f << "\t" << m << "\t" << ToString(options.units) << "\t"
       << internal::FormatShortest(options.orig_data_rate.value_or(markers.rate)) << "\t"
-      << options.orig_data_start_frame.value_or(f > 0 ? frame_number(0) : 1) << "\t"
-      << options.orig_num_frames.value_or(f) << "\n";
+      << options.orig_data_start_frame.value_or(f > 0 ? std::max<long long>(frame_number(0), 0) : 1)
+      << "\t" << options.orig_num_frames.value_or(f) << "\n";
   out << "Frame#\tTime";
   for (const std::string& l : markers.labels) out << "\t" << l << "\t\t";
   out << "\n\t";
