@@ -10,6 +10,7 @@
 
 #include "motid/bspline/bspline_trajectory.h"
 #include "motid/model/error.h"
+#include "motid/testing/expect_error.h"
 #include "motid/testing/finite_difference.h"
 
 namespace motid {
@@ -330,14 +331,7 @@ TEST(BSplineTrajectory, JacobianIsSparseAndJointMajor) {
   }
 }
 
-void ExpectError(const std::function<void()>& f, const std::string& fragment) {
-  try {
-    f();
-    ADD_FAILURE() << "expected motid::Error mentioning '" << fragment << "'";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-  }
-}
+using testing::ExpectError;
 
 TEST(BSplineTrajectory, RejectsBadArguments) {
   std::mt19937_64 rng(10);

@@ -11,6 +11,7 @@
 
 #include "motid/bspline/fourier_trajectory.h"
 #include "motid/model/error.h"
+#include "motid/testing/expect_error.h"
 #include "motid/testing/finite_difference.h"
 
 namespace motid {
@@ -200,14 +201,7 @@ TEST(FourierTrajectory, CoefficientsRoundTrip) {
   }
 }
 
-void ExpectError(const std::function<void()>& f, const std::string& fragment) {
-  try {
-    f();
-    ADD_FAILURE() << "expected motid::Error mentioning '" << fragment << "'";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-  }
-}
+using testing::ExpectError;
 
 TEST(FourierTrajectory, RejectsBadArguments) {
   std::mt19937_64 rng(26);

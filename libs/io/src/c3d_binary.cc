@@ -8,7 +8,7 @@ namespace motid::internal {
 // VAX F-floating: bit 15 of word0 is the sign, bits 14..7 the exponent e (excess 128), bits 6..0
 // and word1 the 23 fraction bits f below a hidden leading bit; the value is
 // 0.1f (binary) * 2^(e - 128) = (2^23 + f) * 2^(e - 152), and e = 0 means zero.
-double VaxToDouble(std::uint16_t word0, std::uint16_t word1) {
+double DecodeVaxFloat(std::uint16_t word0, std::uint16_t word1) {
   const std::uint32_t bits = static_cast<std::uint32_t>(word0) << 16 | word1;
   const int e = static_cast<int>((bits >> 23) & 0xff);
   if (e == 0) return 0.0;
@@ -44,7 +44,7 @@ void DoubleToVax(double x, std::uint16_t* word0, std::uint16_t* word1) {
 double C3dCodec::Real(const std::uint8_t* p) const {
   switch (processor_) {
     case C3dProcessor::kDec:
-      return VaxToDouble(U16(p), U16(p + 2));
+      return DecodeVaxFloat(U16(p), U16(p + 2));
     case C3dProcessor::kMips:
       return std::bit_cast<float>(static_cast<std::uint32_t>(p[0]) << 24 |
                                   static_cast<std::uint32_t>(p[1]) << 16 |

@@ -9,7 +9,7 @@ namespace motid::internal {
 
 /// Value of a VAX F-floating number whose two 16-bit words, in file order, are `word0` (sign,
 /// exponent, high fraction bits) and `word1` (low fraction bits). Zero exponent reads as 0.
-double VaxToDouble(std::uint16_t word0, std::uint16_t word1);
+double DecodeVaxFloat(std::uint16_t word0, std::uint16_t word1);
 
 /// The two 16-bit words of the VAX F-floating number nearest to `x`; values beyond the VAX range
 /// saturate, values too small for it become 0. `x` must not be NaN.

@@ -67,12 +67,12 @@ C3dData Decode(const std::vector<std::uint8_t>& bytes) { return ReadC3d(bytes, "
 
 TEST(C3d, VaxFloatingMatchesKnownEncodings) {
   // VAX F-floating 1.0 is 0x4080 0x0000: exponent 129, fraction 0 (0.1b x 2^1).
-  EXPECT_EQ(internal::VaxToDouble(0x4080, 0x0000), 1.0);
-  EXPECT_EQ(internal::VaxToDouble(0xC080, 0x0000), -1.0);
-  EXPECT_EQ(internal::VaxToDouble(0x4000, 0x0000), 0.5);
-  EXPECT_EQ(internal::VaxToDouble(0x4140, 0x0000), 3.0);
-  EXPECT_EQ(internal::VaxToDouble(0x0000, 0x1234), 0.0);    // exponent 0 is zero
-  EXPECT_EQ(internal::VaxToDouble(0x447A, 0x0000), 250.0);  // the IEEE bits of 1000.0f
+  EXPECT_EQ(internal::DecodeVaxFloat(0x4080, 0x0000), 1.0);
+  EXPECT_EQ(internal::DecodeVaxFloat(0xC080, 0x0000), -1.0);
+  EXPECT_EQ(internal::DecodeVaxFloat(0x4000, 0x0000), 0.5);
+  EXPECT_EQ(internal::DecodeVaxFloat(0x4140, 0x0000), 3.0);
+  EXPECT_EQ(internal::DecodeVaxFloat(0x0000, 0x1234), 0.0);    // exponent 0 is zero
+  EXPECT_EQ(internal::DecodeVaxFloat(0x447A, 0x0000), 250.0);  // the IEEE bits of 1000.0f
   std::uint16_t w0 = 0, w1 = 0;
   internal::DoubleToVax(250.0, &w0, &w1);
   EXPECT_EQ(w0, 0x447A);
@@ -83,12 +83,12 @@ TEST(C3d, VaxFloatingMatchesKnownEncodings) {
   for (int i = 0; i < 2000; ++i) {
     const double x = static_cast<float>(std::ldexp(mantissa(rng), exponent(rng)));
     internal::DoubleToVax(x, &w0, &w1);
-    EXPECT_EQ(internal::VaxToDouble(w0, w1), x) << x;
+    EXPECT_EQ(internal::DecodeVaxFloat(w0, w1), x) << x;
   }
   internal::DoubleToVax(1e300, &w0, &w1);  // saturates to the largest VAX number
-  EXPECT_GT(internal::VaxToDouble(w0, w1), 1.7e38);
+  EXPECT_GT(internal::DecodeVaxFloat(w0, w1), 1.7e38);
   internal::DoubleToVax(1e-300, &w0, &w1);
-  EXPECT_EQ(internal::VaxToDouble(w0, w1), 0.0);
+  EXPECT_EQ(internal::DecodeVaxFloat(w0, w1), 0.0);
 }
 
 TEST(C3d, HeaderRealsUseEachProcessorsByteLayout) {
