@@ -14,10 +14,26 @@ namespace {
 
 class Objective final : public ceres::FirstOrderFunction {
  public:
-  explicit Objective(const MotionProblem& problem) : problem_(problem) {}
+  Objective(const MotionProblem& problem, const MotionSolverOptions& options)
+      : problem_(problem), options_(options) {}
   bool Evaluate(const double* parameters, double* cost, double* gradient) const override {
     const Eigen::Map<const VectorX> z(parameters, NumParameters());
     const VectorX zc = z;
+    if (gradient && options_.finite_difference_gradient) {
+      *cost = problem_.Evaluate(zc, nullptr);
+      VectorX zp = zc;
+      const double h = options_.finite_difference_step;
+      for (int i = 0; i < NumParameters(); ++i) {
+        zp[i] = zc[i] + h;
+        const double up = problem_.Evaluate(zp, nullptr);
+        zp[i] = zc[i] - h;
+        const double down = problem_.Evaluate(zp, nullptr);
+        zp[i] = zc[i];
+        gradient[i] = (up - down) / (2.0 * h);
+      }
+      return std::isfinite(*cost) &&
+             Eigen::Map<const VectorX>(gradient, NumParameters()).allFinite();
+    }
     if (gradient) {
       VectorX g;
       *cost = problem_.Evaluate(zc, &g);
@@ -31,6 +47,7 @@ class Objective final : public ceres::FirstOrderFunction {
 
  private:
   const MotionProblem& problem_;
+  const MotionSolverOptions& options_;
 };
 
 class Progress final : public ceres::IterationCallback {
@@ -72,6 +89,8 @@ bool MotionSolverOptions::IsValid(std::string* error) const {
   if (!(penalty_growth > 1.0)) return fail("penalty_growth must be > 1");
   if (max_penalty_stages < 1) return fail("max_penalty_stages must be >= 1");
   if (lbfgs_rank < 1) return fail("lbfgs_rank must be >= 1");
+  if (!(finite_difference_step > 0.0) || !std::isfinite(finite_difference_step))
+    return fail("finite_difference_step must be finite and > 0");
   if (!(violation_tolerance >= 0.0) || !(target_tolerance >= 0.0))
     return fail("tolerances must be >= 0");
   return true;
@@ -89,7 +108,7 @@ MotionSolverSummary SolveMotion(MotionProblem* problem, const MotionSolverOption
   double rho = options.initial_penalty;
   for (int stage = 0; stage < options.max_penalty_stages; ++stage) {
     problem->options().penalty_weight = rho;
-    ceres::GradientProblem gp(new Objective(*problem));
+    ceres::GradientProblem gp(new Objective(*problem, options));
     ceres::GradientProblemSolver::Options so;
     so.line_search_direction_type = ceres::LBFGS;
     so.max_lbfgs_rank = options.lbfgs_rank;

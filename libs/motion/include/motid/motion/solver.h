@@ -23,6 +23,11 @@ struct MotionSolverOptions {
   /// every point target term (with a time) is within target_tolerance.
   double violation_tolerance = 0.0;
   double target_tolerance = 1e-3;
+  /// Gradient by central differences of the objective (step `finite_difference_step` on each
+  /// variable) instead of the analytical CMTM chain of Eq. 2: for comparisons and checks only, it
+  /// costs 2 * num_variables objective evaluations per gradient.
+  bool finite_difference_gradient = false;
+  double finite_difference_step = 1e-6;
   /// Called after every iteration with (stage, iteration, cost); return false to stop.
   std::function<bool(int, int, double)> progress;
   bool IsValid(std::string* error) const;
