@@ -10,8 +10,12 @@ add_executable(motid
   json_writer.cc
   eval_command.cc
   jacobian_command.cc
-  convert_command.cc)
+  convert_command.cc
+  optimize_command.cc
+  render_command.cc)
+
 target_include_directories(motid PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}"
                                          "${CMAKE_CURRENT_BINARY_DIR}/generated")
-target_link_libraries(motid PRIVATE motid::cmtm motid::io CLI11::CLI11 yaml-cpp motid_build_options)
+target_link_libraries(motid PRIVATE motid::cmtm motid::io motid::motion motid::viz CLI11::CLI11 yaml-cpp
+                                    motid_build_options)
 install(TARGETS motid RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

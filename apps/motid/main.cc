@@ -10,6 +10,8 @@
 #include "convert_command.h"
 #include "eval_command.h"
 #include "jacobian_command.h"
+#include "optimize_command.h"
+#include "render_command.h"
 #include "version.h"
 
 namespace motid::app {
@@ -23,6 +25,10 @@ constexpr Subcommand kSubcommands[] = {
      &AddConvertCommand},
     {"jacobian", "an analytical Jacobian (torques, joint or link forces, link motion) at one state",
      &AddJacobianCommand},
+    {"optimize", "a trajectory optimization from a YAML config (costs, constraints, B-splines)",
+     &AddOptimizeCommand},
+    {"render", "a model at a configuration or along a trajectory, with markers, to PNG or video",
+     &AddRenderCommand},
 };
 
 void PrintError(std::string_view prefix, std::string_view message) {

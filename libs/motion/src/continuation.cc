@@ -53,6 +53,7 @@ MotionContinuationSummary SolveMotionWithContinuation(
       const double s = step < scales.size() ? scales[step] : 1.0;
       relaxed[t].lower *= s;  // infinite bounds stay infinite
       relaxed[t].upper *= s;
+      relaxed[t].weight /= s * s;  // the same penalty for the same relative violation
     }
     if (options.on_step) options.on_step(static_cast<int>(step), num_solves, step_times.size());
     MotionProblem problem(model, trajectory, step_times, std::move(relaxed), problem_options);

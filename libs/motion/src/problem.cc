@@ -294,6 +294,7 @@ double MotionProblem::EvaluateChunk(const VectorX& z, int begin, int end, Vector
         violation = r.cwiseAbs().maxCoeff();
       } else {
         const double rho = options_.penalty_weight * term.weight * factor;
+        violation = -std::numeric_limits<double>::infinity();  // negative: the margin
         for (int i = 0; i < m; ++i) {
           const double hi = y[i] - (term.upper[i] - options_.penalty_margin);
           const double lo = (term.lower[i] + options_.penalty_margin) - y[i];

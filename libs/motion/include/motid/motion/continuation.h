@@ -17,7 +17,9 @@ namespace motid {
 
 struct MotionContinuationOptions {
   /// Per term, in the order of the terms: the factors its bounds (lower and upper) are multiplied
-  /// by at the continuation steps, meant for limits symmetric about zero (factors > 1 widen them).
+  /// by at the continuation steps, meant for limits symmetric about zero (factors > 1 widen them);
+  /// the term's weight is divided by the factor squared, so that a violation costs the same
+  /// relative to the bound in use.
   /// An empty list (or a term without an entry) keeps the term's bounds; a list shorter than the
   /// longest is padded with 1. Factors must be finite and positive.
   std::vector<std::vector<double>> bound_scales;

@@ -1,0 +1,43 @@
+# Marker set of gait2354, converted by tools/osim2urdf from gait2354_Scale_MarkerSet.xml.
+# Offsets in the frames of the links of the URDF (OpenSim body frames). OpenSim gait2354: Delp et al. 1990, CC BY 3.0.
+units: m
+markers:
+  - {name: "Sternum", link: "torso", offset: [0.07, 0.3, 0]}
+  - {name: "R.Acromium", link: "torso", offset: [-0.03, 0.44, 0.15]}
+  - {name: "L.Acromium", link: "torso", offset: [-0.03, 0.44, -0.15]}
+  - {name: "Top.Head", link: "torso", offset: [0.00084, 0.657, 0]}
+  - {name: "R.ASIS", link: "pelvis", offset: [0.02, 0.03, 0.128]}
+  - {name: "L.ASIS", link: "pelvis", offset: [0.02, 0.03, -0.128]}
+  - {name: "V.Sacral", link: "pelvis", offset: [-0.16, 0.04, 0]}
+  - {name: "R.Thigh.Upper", link: "femur_r", offset: [0.018, -0.2, 0.064]}
+  - {name: "R.Thigh.Front", link: "femur_r", offset: [0.08, -0.25, 0.0047]}
+  - {name: "R.Thigh.Rear", link: "femur_r", offset: [0.01, -0.3, 0.06]}
+  - {name: "R.Knee.Lat", link: "femur_r", offset: [0, -0.404, 0.05]}
+  - {name: "R.Knee.Med", link: "femur_r", offset: [0, -0.404, -0.05]}
+  - {name: "R.Shank.Upper", link: "tibia_r", offset: [0.005, -0.065, 0.05]}
+  - {name: "R.Shank.Front", link: "tibia_r", offset: [0.05, -0.08, 0]}
+  - {name: "R.Shank.Rear", link: "tibia_r", offset: [0.02, -0.13, 0.05]}
+  - {name: "R.Ankle.Lat", link: "tibia_r", offset: [-0.005, -0.41, 0.053]}
+  - {name: "R.Ankle.Med", link: "tibia_r", offset: [0.006, -0.3888, -0.038]}
+  - {name: "R.Heel", link: "calcn_r", offset: [-0.02, 0.02, 0]}
+  - {name: "R.Midfoot.Sup", link: "calcn_r", offset: [0.13, 0.03, -0.03]}
+  - {name: "R.Midfoot.Lat", link: "calcn_r", offset: [0.1, 0.02, 0.04]}
+  - {name: "R.Toe.Lat", link: "calcn_r", offset: [0.19, 0, 0.065]}
+  - {name: "R.Toe.Med", link: "calcn_r", offset: [0.19, 0.005, -0.04]}
+  - {name: "R.Toe.Tip", link: "calcn_r", offset: [0.26, 0.005, 0]}
+  - {name: "L.Thigh.Upper", link: "femur_l", offset: [0.018, -0.2, -0.064]}
+  - {name: "L.Thigh.Front", link: "femur_l", offset: [0.08, -0.25, -0.0047]}
+  - {name: "L.Thigh.Rear", link: "femur_l", offset: [0.01, -0.3, -0.06]}
+  - {name: "L.Knee.Lat", link: "femur_l", offset: [0, -0.404, -0.05]}
+  - {name: "L.Knee.Med", link: "femur_l", offset: [0, -0.404, 0.05]}
+  - {name: "L.Shank.Upper", link: "tibia_l", offset: [0.005, -0.065, -0.05]}
+  - {name: "L.Shank.Front", link: "tibia_l", offset: [0.05, -0.08, 0]}
+  - {name: "L.Shank.Rear", link: "tibia_l", offset: [-0.02, -0.13, -0.05]}
+  - {name: "L.Ankle.Lat", link: "tibia_l", offset: [-0.005, -0.41, -0.053]}
+  - {name: "L.Ankle.Med", link: "tibia_l", offset: [0.006, -0.3888, 0.038]}
+  - {name: "L.Heel", link: "calcn_l", offset: [-0.02, 0.02, 0]}
+  - {name: "L.Midfoot.Sup", link: "calcn_l", offset: [0.13, 0.03, 0.03]}
+  - {name: "L.Midfoot.Lat", link: "calcn_l", offset: [0.1, 0.02, -0.04]}
+  - {name: "L.Toe.Lat", link: "calcn_l", offset: [0.19, 0, -0.065]}
+  - {name: "L.Toe.Med", link: "calcn_l", offset: [0.19, 0.005, 0.04]}
+  - {name: "L.Toe.Tip", link: "calcn_l", offset: [0.26, 0.005, 0]}
