@@ -49,3 +49,13 @@ if(MOTID_CLANGXX)
   set_tests_properties(fuzz_readers PROPERTIES LABELS fuzz TIMEOUT 900
                        ENVIRONMENT "MOTID_FUZZ_BUILD_DIR=${PROJECT_BINARY_DIR}/fuzz")
 endif()
+
+# The paper's Sec. V optimization end to end (a minute or two on 2 cores): label `slow`.
+if(TARGET motid)
+  add_test(NAME optimize_spherical5_example
+    COMMAND "${CMAKE_COMMAND}" "-DMOTID=$<TARGET_FILE:motid>"
+            "-DCONFIG=${PROJECT_SOURCE_DIR}/data/examples/spherical5.yaml"
+            "-DOUT=${CMAKE_CURRENT_BINARY_DIR}/optimize_spherical5"
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/optimize_example_check.cmake")
+  set_tests_properties(optimize_spherical5_example PROPERTIES LABELS slow TIMEOUT 1200)
+endif()
