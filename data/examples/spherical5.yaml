@@ -66,7 +66,7 @@ solver:
     max_iterations: 1500
     max_penalty_stages: 4
   final:
-    max_iterations: 2000
+    max_iterations: 500
     initial_penalty: 1000
     max_penalty_stages: 3
 
