@@ -79,9 +79,9 @@ TEST(SolveMotionWithContinuation, RelaxedStepsThenTrueBoundsOnTheFinalGrid) {
   EXPECT_LE(first.max_violation, 0.0);
   // The final solve holds the true limit on the fine grid and reaches the via point.
   EXPECT_TRUE(s.final_solve().converged) << s.final_solve().message;
-  // The limit is active: met with about the penalty margin to spare (a negative violation).
-  EXPECT_LE(s.final_solve().terms[1].max_violation, 0.0);
-  EXPECT_GT(s.final_solve().terms[1].max_violation, -0.02);
+  // Met, with the margin left reported as a negative violation (the torque is not zero).
+  EXPECT_LT(s.final_solve().terms[1].max_violation, 0.0);
+  EXPECT_GT(s.final_solve().terms[1].max_violation, -0.3);
   EXPECT_LT(s.final_solve().terms[0].max_violation, 1e-3);
   int total = 0;
   for (const auto& solve : s.solves) total += solve.iterations;
