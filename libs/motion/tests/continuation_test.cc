@@ -8,49 +8,15 @@
 #include "motid/model/builders.h"
 #include "motid/model/error.h"
 #include "motid/motion/continuation.h"
+#include "via_problem.h"
 
 namespace motid {
 namespace {
 
-struct ViaProblem {
-  Model model = MakeSerialRevoluteChain(3);
-  std::shared_ptr<BSplineTrajectory> trajectory;
-  std::vector<Term> terms;
-  ViaProblem() {
-    BSplineOptions o;
-    o.dof = 3;
-    o.num_bases = 14;
-    o.spacing = 0.1;
-    o.start = o.end = BoundaryCondition::kClamped;
-    o.start_position = o.end_position = VectorX::Zero(3);
-    trajectory = std::make_shared<BSplineTrajectory>(o);
-    Term via;
-    via.name = "via";
-    via.quantity = Quantity::kJointPosition;
-    via.coordinate = 0;
-    via.target = VectorX::Constant(1, 0.8);
-    via.time = 0.5;
-    via.weight = 100.0;
-    terms.push_back(via);
-    Term limit;
-    limit.name = "tau0";
-    limit.kind = TermKind::kBounds;
-    limit.quantity = Quantity::kJointTorque;
-    limit.coordinate = 0;
-    limit.lower = VectorX::Constant(1, -0.3);
-    limit.upper = VectorX::Constant(1, 0.3);
-    terms.push_back(limit);
-    Term effort;
-    effort.name = "effort";
-    effort.quantity = Quantity::kJointAcceleration;
-    effort.coordinate = 1;
-    effort.weight = 1e-3;
-    terms.push_back(effort);
-  }
-};
+using testing::ViaProblem;
 
 TEST(SolveMotionWithContinuation, RelaxedStepsThenTrueBoundsOnTheFinalGrid) {
-  ViaProblem p;
+  ViaProblem p(0.3);
   MotionProblemOptions po;
   po.penalty_margin = 0.01;
   MotionContinuationOptions co;
@@ -89,7 +55,7 @@ TEST(SolveMotionWithContinuation, RelaxedStepsThenTrueBoundsOnTheFinalGrid) {
 }
 
 TEST(SolveMotionWithContinuation, RejectsBadSchedules) {
-  ViaProblem p;
+  ViaProblem p(0.3);
   const VectorX times = UniformTimes(0.0, p.trajectory->t_end(), 31);
   VectorX z = VectorX::Zero(p.trajectory->num_parameters());
   MotionContinuationOptions co;
@@ -106,7 +72,7 @@ TEST(SolveMotionWithContinuation, RejectsBadSchedules) {
 }
 
 TEST(SolveMotion, FiniteDifferenceGradientFollowsTheAnalyticalPath) {
-  ViaProblem p;
+  ViaProblem p(0.3);
   MotionProblemOptions po;
   po.num_threads = 1;
   MotionProblem problem(p.model, p.trajectory, UniformTimes(0.0, p.trajectory->t_end(), 61),

@@ -9,45 +9,17 @@
 #include "motid/model/builders.h"
 #include "motid/model/error.h"
 #include "motid/motion/solver.h"
+#include "via_problem.h"
 
 namespace motid {
 namespace {
 
 TEST(SolveMotion, ReachesViaPointWithinTorqueBounds) {
-  const Model model = MakeSerialRevoluteChain(3);
-  BSplineOptions o;
-  o.dof = 3;
-  o.degree = 4;
-  o.num_bases = 14;
-  o.spacing = 0.1;
-  o.start = o.end = BoundaryCondition::kClamped;
-  o.start_position = VectorX::Zero(3);
-  o.end_position = VectorX::Zero(3);
-  auto traj = std::make_shared<BSplineTrajectory>(o);
+  const testing::ViaProblem p(0.3);
+  const Model& model = p.model;
+  const auto& traj = p.trajectory;
   const VectorX times = UniformTimes(0.0, traj->t_end(), 101);
-  std::vector<Term> terms;
-  Term via;
-  via.name = "via";
-  via.quantity = Quantity::kJointPosition;
-  via.coordinate = 0;
-  via.target = VectorX::Constant(1, 0.8);
-  via.time = 0.5;
-  via.weight = 100.0;
-  terms.push_back(via);
-  Term limit;
-  limit.name = "tau0";
-  limit.kind = TermKind::kBounds;
-  limit.quantity = Quantity::kJointTorque;
-  limit.coordinate = 0;
-  limit.lower = VectorX::Constant(1, -2.0);
-  limit.upper = VectorX::Constant(1, 2.0);
-  terms.push_back(limit);
-  Term effort;
-  effort.name = "effort";
-  effort.quantity = Quantity::kJointAcceleration;
-  effort.coordinate = 1;
-  effort.weight = 1e-3;
-  terms.push_back(effort);
+  const std::vector<Term>& terms = p.terms;
   MotionProblemOptions po;
   po.penalty_margin = 0.01;
   MotionProblem problem(model, traj, times, terms, po);
