@@ -9,6 +9,7 @@
 #include "common.h"
 #include "convert_command.h"
 #include "eval_command.h"
+#include "identify_command.h"
 #include "jacobian_command.h"
 #include "optimize_command.h"
 #include "render_command.h"
@@ -29,6 +30,8 @@ constexpr Subcommand kSubcommands[] = {
      &AddOptimizeCommand},
     {"render", "a model at a configuration or along a trajectory, with markers, to PNG or video",
      &AddRenderCommand},
+    {"identify", "inertial parameters, friction and rotor inertias from a logged run",
+     &AddIdentifyCommand},
 };
 
 void PrintError(std::string_view prefix, std::string_view message) {

@@ -1,0 +1,79 @@
+// motid identify: inertial-parameter identification from a logged run (docs/apps.md,
+// docs/identification.md).
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "common.h"
+#include "motid/ident/regressor.h"
+#include "motid/model/model.h"
+#include "motid/spatial/types.h"
+
+namespace motid::app {
+
+enum class IdentifyMethod { kOls, kWls, kConsistent };
+
+/// Where the samples of one run come from.
+struct IdentifyData {
+  enum class Layout {
+    kCsv,      ///< one CSV file: time, q:<joint>, qd:<joint> (optional), tau:<joint> columns
+    kTables,   ///< one file per quantity, one column per joint, optional header row
+    kStacked,  ///< one file per quantity, one number per line, sample-major (nv per sample)
+  };
+  Layout layout = Layout::kCsv;
+  std::filesystem::path csv, q, qd, tau, time;  ///< empty: absent
+  double rate_hz = 0.0;                         ///< sampling rate when there is no time
+};
+
+/// Motor-side logs: q_motor = R q (plus offsets removed), tau = R^T tau_motor.
+struct IdentifyTransmission {
+  bool enabled = false;
+  MatrixX R;        ///< nv x nv
+  VectorX offsets;  ///< added to the joint positions after the conversion
+  /// Friction and rotor-inertia columns of every motor that drives more than one joint (a row of
+  /// R with several entries), in that motor's velocity u = (R qd)_k / R_kk, acting on the joints
+  /// through (R^T)_k / R_kk.
+  bool motor_terms = false;
+};
+
+struct IdentifyProcessing {
+  double resample_hz = 0.0;  ///< 0: resample only irregular times (at their mean rate)
+  std::optional<double> time_begin, time_end;
+  double lowpass_hz = 0.0;     ///< 0: no filter
+  bool filter_torques = true;  ///< also low-pass the torques (else only q and qd)
+  int filter_order = 4;
+  int trim = 0;  ///< samples dropped at each end after differentiation
+  int decimate = 1;
+};
+
+/// A validated `motid identify` request.
+struct IdentifyRequest {
+  std::string config_path;
+  std::filesystem::path model_path;
+  bool read_urdf_inertials = true;
+  Model model;
+  IdentifyData data;
+  std::optional<IdentifyData> validation;
+  double validation_fraction = 0.0;  ///< held-out tail of the run when there is no validation
+  IdentifyTransmission transmission;
+  IdentifyProcessing processing;
+  RegressorOptions regressor;
+  IdentifyMethod method = IdentifyMethod::kWls;
+  double prior_weight = 1e-6;
+  double condition_warning = 1000.0;
+  std::string out_dir;  ///< empty: write no files
+};
+
+/// Runs the identification, prints the summary to `out` and, with an out_dir, writes
+/// base_parameters.csv, standard_parameters.csv, identified.urdf, report.json and the torque
+/// plots. Throws motid::Error for bad data (exit 2) and std::runtime_error when writing fails.
+int RunIdentify(const IdentifyRequest& request, std::ostream& out);
+
+/// Registry entry point: declares the options of `motid identify` on `command`.
+SubcommandAction AddIdentifyCommand(CLI::App* command);
+
+}  // namespace motid::app
