@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "calibrate_command.h"
 #include "common.h"
 #include "convert_command.h"
 #include "eval_command.h"
@@ -32,6 +33,8 @@ constexpr Subcommand kSubcommands[] = {
      &AddRenderCommand},
     {"identify", "inertial parameters, friction and rotor inertias from a logged run",
      &AddIdentifyCommand},
+    {"calibrate", "a subject-specific skeleton and joint angles from marker trials",
+     &AddCalibrateCommand},
 };
 
 void PrintError(std::string_view prefix, std::string_view message) {

@@ -1,0 +1,901 @@
+#include "calibrate_command.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "json_writer.h"
+#include "motid/calib/calibration.h"
+#include "motid/calib/inverse_kinematics.h"
+#include "motid/calib/skeleton.h"
+#include "motid/cmtm/data.h"
+#include "motid/cmtm/kinematics.h"
+#include "motid/io/c3d.h"
+#include "motid/io/csv.h"
+#include "motid/io/marker_set.h"
+#include "motid/io/marker_trajectories.h"
+#include "motid/io/opensim_table.h"
+#include "motid/io/trc.h"
+#include "motid/model/urdf.h"
+#include "motid/viz/camera.h"
+#include "motid/viz/image.h"
+#include "motid/viz/plot.h"
+#include "motid/viz/render.h"
+#include "motid/viz/video.h"
+
+namespace motid::app {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr std::string_view kName = "calibrate";
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct CalibrateArgs {
+  CommonOptions common;
+  int max_frames = 0;  // 0: every frame of the motion's time range
+  int threads = 0;     // 0: from the config (default 1)
+  bool no_video = false;
+};
+
+double Seconds(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Typed access to the config with file:line: key in every message.
+class Reader {
+ public:
+  explicit Reader(const ConfigFile& config) : config_(config) {
+    const fs::path dir = fs::absolute(config.path()).parent_path();
+    root_ = dir;
+    if (config.root()["project_root"])
+      root_ = (dir / String(config.root()["project_root"], "project_root")).lexically_normal();
+  }
+  std::string Where(const YAML::Node& node, const std::string& key) const {
+    return config_.Where(node, key);
+  }
+  void CheckKeys(const YAML::Node& node, const std::string& key,
+                 std::initializer_list<std::string_view> allowed) const {
+    if (!node.IsMap()) throw Error(Where(node, key) + ": expected a mapping");
+    config_.CheckKeys(node, key, allowed);
+  }
+  std::string String(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsScalar()) throw Error(Where(node, key) + ": expected a value");
+    return node.Scalar();
+  }
+  double Number(const YAML::Node& node, const std::string& key) const {
+    return ParseNumber(String(node, key), Where(node, key));
+  }
+  int Integer(const YAML::Node& node, const std::string& key, int min) const {
+    const double x = Number(node, key);
+    if (x != std::floor(x) || x < min || x > 1e9)
+      throw Error(Where(node, key) + ": expected an integer >= " + std::to_string(min));
+    return static_cast<int>(x);
+  }
+  std::vector<std::string> Names(const YAML::Node& node, const std::string& key) const {
+    std::vector<std::string> names;
+    if (node.IsScalar()) return {node.Scalar()};
+    if (!node.IsSequence()) throw Error(Where(node, key) + ": expected a list of names");
+    for (std::size_t i = 0; i < node.size(); ++i)
+      names.push_back(String(node[i], key + "[" + std::to_string(i) + "]"));
+    return names;
+  }
+  VectorX Numbers(const YAML::Node& node, const std::string& key, int size) const {
+    if (!node.IsSequence() || static_cast<int>(node.size()) != size)
+      throw Error(Where(node, key) + ": expected a list of " + std::to_string(size) + " numbers");
+    VectorX v(size);
+    for (int i = 0; i < size; ++i) v[i] = Number(node[i], key + "[" + std::to_string(i) + "]");
+    return v;
+  }
+  /// A path relative to the project root; "../shared/..." is taken from $MOTID_SHARED when set.
+  fs::path Path(const YAML::Node& node, const std::string& key) const {
+    const std::string text = String(node, key);
+    const char* shared = std::getenv("MOTID_SHARED");
+    fs::path path;
+    if (shared && *shared && text.rfind("../shared/", 0) == 0) {
+      path = fs::path(shared) / text.substr(10);
+    } else {
+      path = fs::path(text);
+      if (path.is_relative()) path = root_ / path;
+    }
+    path = path.lexically_normal();
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec))
+      throw Error(Where(node, key) + ": no such file " + path.string());
+    return path;
+  }
+
+ private:
+  const ConfigFile& config_;
+  fs::path root_;
+};
+
+// ---- coordinates ----
+
+/// Coordinate names: <joint> for 1-DOF joints, <joint>[k] for the others.
+std::vector<std::string> CoordinateNames(const Model& model) {
+  std::vector<std::string> names;
+  for (const Link& link : model.links())
+    for (int k = 0; k < link.nv; ++k)
+      names.push_back(link.nv == 1 ? link.joint_name
+                                   : link.joint_name + "[" + std::to_string(k) + "]");
+  return names;
+}
+
+// ---- trials ----
+
+struct TrialSpec {
+  fs::path file;
+  std::string where;            // config location, for messages
+  std::optional<VectorX> time;  // [start, end]
+  int calibration_frames = 0;   // frames sampled for the calibration
+  VectorX weights;              // per marker of the skeleton
+};
+
+struct Trial {
+  VectorX time;
+  MatrixX measured;  // F x 3M in skeleton order, world frame, NaN = missing
+  int matched = 0;   // markers of the set found in the file
+};
+
+Trial LoadTrial(const TrialSpec& spec, const Skeleton& skeleton,
+                const std::map<std::string, std::string>& marker_map, char lab_up) {
+  std::string ext = spec.file.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  MarkerTrajectories data;
+  if (ext == ".trc") {
+    data = ReadTrc(spec.file);
+  } else if (ext == ".c3d") {
+    data = ReadC3d(spec.file).markers;
+  } else {
+    throw Error(spec.where + ": " + spec.file.string() + ": expected a .trc or .c3d file");
+  }
+  Trial trial;
+  std::vector<int> rows;
+  for (int f = 0; f < data.num_frames(); ++f) {
+    const double t = data.time[f];
+    if (spec.time && (t < (*spec.time)[0] - 1e-9 || t > (*spec.time)[1] + 1e-9)) continue;
+    rows.push_back(f);
+  }
+  if (rows.empty())
+    throw Error(spec.where + ": " + spec.file.string() + ": no frames in the time range");
+  const int M = skeleton.num_markers();
+  trial.time.resize(rows.size());
+  trial.measured = MatrixX::Constant(rows.size(), 3 * M, kNaN);
+  std::vector<int> column(M, -1);
+  for (int l = 0; l < data.num_markers(); ++l) {
+    const auto it = marker_map.find(data.labels[l]);
+    const std::string name = it != marker_map.end() ? it->second : data.labels[l];
+    const int m = skeleton.markers().Find(name);
+    if (m >= 0 && column[m] < 0) column[m] = l;
+  }
+  for (int m = 0; m < M; ++m) trial.matched += column[m] >= 0;
+  if (trial.matched == 0)
+    throw Error(spec.where + ": " + spec.file.string() +
+                ": no marker of the marker set is in the file (a marker_map may be needed)");
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    trial.time[r] = data.time[rows[r]];
+    for (int m = 0; m < M; ++m) {
+      if (column[m] < 0) continue;
+      const Vector3 p = data.Position(rows[r], column[m]);
+      // A y-up lab (OpenSim's convention) maps into the z-up world as (x, y, z) -> (x, -z, y).
+      const Vector3 w = lab_up == 'y' ? Vector3(p.x(), -p.z(), p.y()) : p;
+      trial.measured.block<1, 3>(r, 3 * m) = w.transpose();
+    }
+  }
+  return trial;
+}
+
+/// `count` row indices spread evenly over [0, rows).
+std::vector<int> SampleRows(int rows, int count) {
+  std::vector<int> out;
+  count = std::min(count, rows);
+  for (int k = 0; k < count; ++k)
+    out.push_back(count == 1 ? rows / 2
+                             : static_cast<int>(std::lround(k * (rows - 1.0) / (count - 1.0))));
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+// ---- the request ----
+
+struct Request {
+  Model model;
+  MarkerSet markers;
+  std::map<std::string, std::string> marker_map;
+  char lab_up = 'z';
+  std::optional<TrialSpec> static_trial;
+  TrialSpec motion;
+  std::vector<CoordinateTask> tasks;
+  std::vector<GeometryParameter> parameters;
+  double marker_noise = 0.01;
+  double robust_loss = 0.0;
+  IkOptions ik;
+  int calibration_iterations = 100;
+  std::set<std::string> upper_body;  // markers left out of the lower-body summary
+  int video_every = 1;
+  int video_width = 960, video_height = 720;
+  double video_fps = 30.0;
+  bool video = true;
+};
+
+VectorX MarkerWeights(const Reader& in, const YAML::Node& node, const std::string& key,
+                      const MarkerSet& markers, double default_weight) {
+  VectorX w = VectorX::Constant(markers.size(), default_weight);
+  if (!node) return w;
+  if (!node.IsMap()) throw Error(in.Where(node, key) + ": expected a mapping marker: weight");
+  if (node["default"]) w.setConstant(in.Number(node["default"], key + ".default"));
+  for (const auto& entry : node) {
+    const std::string name = entry.first.Scalar();
+    if (name == "default") continue;
+    const int m = markers.Find(name);
+    if (m < 0)
+      throw Error(in.Where(entry.first, key + "." + name) + ": no marker '" + name +
+                  "' in the marker set");
+    w[m] = in.Number(entry.second, key + "." + name);
+  }
+  for (int m = 0; m < w.size(); ++m)
+    if (!(w[m] >= 0.0) || !std::isfinite(w[m]))
+      throw Error(in.Where(node, key) + ": weight of '" + markers.markers[m].name +
+                  "' must be finite and >= 0");
+  return w;
+}
+
+TrialSpec ReadTrialSpec(const Reader& in, const YAML::Node& node, const std::string& key,
+                        const MarkerSet& markers, double default_weight) {
+  in.CheckKeys(node, key, {"file", "time", "calibration_frames", "marker_weights"});
+  TrialSpec spec;
+  spec.where = in.Where(node, key);
+  if (!node["file"]) throw Error(spec.where + ": missing key 'file'");
+  spec.file = in.Path(node["file"], key + ".file");
+  if (node["time"]) {
+    spec.time = in.Numbers(node["time"], key + ".time", 2);
+    if (!((*spec.time)[0] <= (*spec.time)[1]))
+      throw Error(in.Where(node["time"], key + ".time") + ": start must not exceed end");
+  }
+  if (node["calibration_frames"])
+    spec.calibration_frames =
+        in.Integer(node["calibration_frames"], key + ".calibration_frames", 0);
+  spec.weights =
+      MarkerWeights(in, node["marker_weights"], key + ".marker_weights", markers, default_weight);
+  return spec;
+}
+
+// Free parameters from the geometry section.
+std::vector<GeometryParameter> ReadGeometry(const Reader& in, const YAML::Node& node,
+                                            const Model& model, const MarkerSet& markers,
+                                            double* marker_noise) {
+  std::vector<GeometryParameter> params;
+  if (!node) return params;
+  in.CheckKeys(node, "geometry", {"scale", "joint_offsets", "marker_offsets", "marker_noise"});
+  const auto bound_sigma = [&](const YAML::Node& n, const std::string& key, double* lower,
+                               double* upper, double* sigma, bool offsets) {
+    if (offsets && n["bound"]) {
+      *upper = in.Number(n["bound"], key + ".bound");
+      *lower = -*upper;
+      if (!(*upper > 0.0)) throw Error(in.Where(n["bound"], key + ".bound") + ": must be > 0");
+    }
+    if (!offsets && n["lower"]) *lower = in.Number(n["lower"], key + ".lower");
+    if (!offsets && n["upper"]) *upper = in.Number(n["upper"], key + ".upper");
+    if (n["sigma"]) {
+      *sigma = in.Number(n["sigma"], key + ".sigma");
+      if (!(*sigma > 0.0)) throw Error(in.Where(n["sigma"], key + ".sigma") + ": must be > 0");
+    }
+  };
+  if (const YAML::Node s = node["scale"]) {
+    in.CheckKeys(s, "geometry.scale", {"mode", "links", "lower", "upper", "sigma"});
+    const std::string mode = s["mode"] ? in.String(s["mode"], "geometry.scale.mode") : "uniform";
+    if (mode != "uniform" && mode != "per_axis")
+      throw Error(in.Where(s["mode"], "geometry.scale.mode") +
+                  ": expected uniform or per_axis, got '" + mode + "'");
+    double lower = 0.5, upper = 2.0, sigma = kInf;
+    bound_sigma(s, "geometry.scale", &lower, &upper, &sigma, false);
+    if (!(lower <= 1.0 && 1.0 <= upper))
+      throw Error(in.Where(s, "geometry.scale") + ": lower <= 1 <= upper is required");
+    std::vector<int> links;
+    const std::vector<std::string> names =
+        s["links"] ? in.Names(s["links"], "geometry.scale.links") : std::vector<std::string>{};
+    if (names.empty() || (names.size() == 1 && names[0] == "all")) {
+      for (int i = 0; i < model.num_links(); ++i) links.push_back(i);
+    } else {
+      for (const std::string& name : names) {
+        const int i = model.FindLink(name);
+        if (i < 0)
+          throw Error(in.Where(s["links"], "geometry.scale.links") + ": no link '" + name +
+                      "' in model " + model.name());
+        links.push_back(i);
+      }
+    }
+    for (int i : links) {
+      for (int a = (mode == "uniform" ? -1 : 0); a < (mode == "uniform" ? 0 : 3); ++a) {
+        GeometryParameter p;
+        p.kind = GeometryParameterKind::kScale;
+        p.index = i;
+        p.axis = a;
+        p.lower = lower;
+        p.upper = upper;
+        p.prior_sigma = sigma;
+        p.name = "scale:" + model.link(i).name + (a < 0 ? "" : std::string(":") + "xyz"[a]);
+        params.push_back(p);
+      }
+    }
+  }
+  if (const YAML::Node j = node["joint_offsets"]) {
+    in.CheckKeys(j, "geometry.joint_offsets", {"joints", "bound", "sigma"});
+    double lower = -0.05, upper = 0.05, sigma = kInf;
+    bound_sigma(j, "geometry.joint_offsets", &lower, &upper, &sigma, true);
+    if (!j["joints"]) throw Error(in.Where(j, "geometry.joint_offsets") + ": missing 'joints'");
+    for (const std::string& name : in.Names(j["joints"], "geometry.joint_offsets.joints")) {
+      const int i = model.FindJoint(name);
+      if (i < 0)
+        throw Error(in.Where(j["joints"], "geometry.joint_offsets.joints") + ": no joint '" + name +
+                    "' in model " + model.name());
+      if (model.parent(i) < 0)
+        throw Error(in.Where(j["joints"], "geometry.joint_offsets.joints") + ": joint '" + name +
+                    "' connects to the world; its placement is not calibrated");
+      for (int a = 0; a < 3; ++a) {
+        GeometryParameter p;
+        p.kind = GeometryParameterKind::kJointOffset;
+        p.index = i;
+        p.axis = a;
+        p.lower = lower;
+        p.upper = upper;
+        p.prior_sigma = sigma;
+        p.name = "joint_offset:" + name + ":" + "xyz"[a];
+        params.push_back(p);
+      }
+    }
+  }
+  if (const YAML::Node groups = node["marker_offsets"]) {
+    // One group {markers, bound, sigma} or a list of them; a later group overrides an earlier one
+    // for the markers it names.
+    struct Setting {
+      double lower, upper, sigma;
+    };
+    std::map<int, Setting> settings;
+    const bool list = groups.IsSequence();
+    for (std::size_t gi = 0; gi < (list ? groups.size() : 1); ++gi) {
+      const YAML::Node m = list ? groups[gi] : groups;
+      const std::string key =
+          "geometry.marker_offsets" + (list ? "[" + std::to_string(gi) + "]" : std::string());
+      in.CheckKeys(m, key, {"markers", "bound", "sigma"});
+      Setting setting{-0.05, 0.05, kInf};
+      bound_sigma(m, key, &setting.lower, &setting.upper, &setting.sigma, true);
+      const std::vector<std::string> names =
+          m["markers"] ? in.Names(m["markers"], key + ".markers") : std::vector<std::string>{"all"};
+      if (names.size() == 1 && names[0] == "all") {
+        for (int k = 0; k < markers.size(); ++k)
+          if (!markers.markers[k].fixed) settings[k] = setting;
+      } else {
+        for (const std::string& name : names) {
+          const int k = markers.Find(name);
+          if (k < 0)
+            throw Error(in.Where(m["markers"], key + ".markers") + ": no marker '" + name +
+                        "' in the marker set");
+          settings[k] = setting;
+        }
+      }
+    }
+    for (const auto& [k, setting] : settings)
+      for (int a = 0; a < 3; ++a) {
+        GeometryParameter p;
+        p.kind = GeometryParameterKind::kMarkerOffset;
+        p.index = k;
+        p.axis = a;
+        p.lower = setting.lower;
+        p.upper = setting.upper;
+        p.prior_sigma = setting.sigma;
+        p.name = "marker_offset:" + markers.markers[k].name + ":" + "xyz"[a];
+        params.push_back(p);
+      }
+  }
+  if (node["marker_noise"]) {
+    *marker_noise = in.Number(node["marker_noise"], "geometry.marker_noise");
+    if (!(*marker_noise > 0.0))
+      throw Error(in.Where(node["marker_noise"], "geometry.marker_noise") + ": must be > 0");
+  }
+  return params;
+}
+
+Request ReadRequest(const CalibrateArgs& args) {
+  if (args.common.config_path.empty()) throw Error("CONFIG: a config file is required");
+  const ConfigFile config = ConfigFile::Load(args.common.config_path);
+  const Reader in(config);
+  const YAML::Node root = config.root();
+  config.CheckKeys(root, "",
+                   {"project_root", "model", "marker_set", "add_markers", "marker_map", "lab_up",
+                    "static", "motion", "coordinate_tasks", "geometry", "robust_loss", "ik",
+                    "calibration_iterations", "upper_body_markers", "video"});
+  Request r;
+  for (const char* key : {"model", "marker_set", "motion"})
+    if (!root[key]) throw Error(config.path() + ": missing key '" + std::string(key) + "'");
+  r.model = LoadModel(in.Path(root["model"], "model").string(), in.Where(root["model"], "model"));
+  try {
+    r.markers = ReadMarkerSet(in.Path(root["marker_set"], "marker_set"));
+  } catch (const Error& e) {
+    throw Error(in.Where(root["marker_set"], "marker_set") + ": " + e.what());
+  }
+  if (const YAML::Node add = root["add_markers"]) {
+    if (!add.IsSequence()) throw Error(in.Where(add, "add_markers") + ": expected a list");
+    for (std::size_t i = 0; i < add.size(); ++i) {
+      const std::string key = "add_markers[" + std::to_string(i) + "]";
+      in.CheckKeys(add[i], key, {"name", "link", "offset", "weight"});
+      if (!add[i]["name"] || !add[i]["link"] || !add[i]["offset"])
+        throw Error(in.Where(add[i], key) + ": name, link and offset are required");
+      Marker m;
+      m.name = in.String(add[i]["name"], key + ".name");
+      m.link = in.String(add[i]["link"], key + ".link");
+      m.offset = in.Numbers(add[i]["offset"], key + ".offset", 3);
+      if (r.markers.Find(m.name) >= 0)
+        throw Error(in.Where(add[i], key) + ": marker '" + m.name + "' already exists");
+      if (r.model.FindLink(m.link) < 0)
+        throw Error(in.Where(add[i]["link"], key + ".link") + ": no link '" + m.link +
+                    "' in model " + r.model.name());
+      r.markers.markers.push_back(m);
+    }
+  }
+  for (const Marker& m : r.markers.markers)
+    if (r.model.FindLink(m.link) < 0)
+      throw Error(in.Where(root["marker_set"], "marker_set") + ": marker '" + m.name +
+                  "' is on link '" + m.link + "', which model " + r.model.name() + " lacks");
+  if (const YAML::Node map = root["marker_map"]) {
+    if (!map.IsMap()) throw Error(in.Where(map, "marker_map") + ": expected label: marker");
+    for (const auto& entry : map) {
+      const std::string label = entry.first.Scalar();
+      const std::string name = in.String(entry.second, "marker_map." + label);
+      if (r.markers.Find(name) < 0)
+        throw Error(in.Where(entry.second, "marker_map." + label) + ": no marker '" + name +
+                    "' in the marker set");
+      r.marker_map[label] = name;
+    }
+  }
+  if (root["lab_up"]) {
+    const std::string up = in.String(root["lab_up"], "lab_up");
+    if (up != "y" && up != "z")
+      throw Error(in.Where(root["lab_up"], "lab_up") + ": expected y or z, got '" + up + "'");
+    r.lab_up = up[0];
+  }
+  if (root["static"]) r.static_trial = ReadTrialSpec(in, root["static"], "static", r.markers, 1.0);
+  r.motion = ReadTrialSpec(in, root["motion"], "motion", r.markers, 1.0);
+  if (const YAML::Node tasks = root["coordinate_tasks"]) {
+    if (!tasks.IsMap())
+      throw Error(in.Where(tasks, "coordinate_tasks") + ": expected coordinate: {value, weight}");
+    const std::vector<std::string> names = CoordinateNames(r.model);
+    for (const auto& entry : tasks) {
+      const std::string name = entry.first.Scalar();
+      const std::string key = "coordinate_tasks." + name;
+      const auto it = std::find(names.begin(), names.end(), name);
+      if (it == names.end())
+        throw Error(in.Where(entry.first, key) + ": no coordinate '" + name + "' in model " +
+                    r.model.name() + " (names are <joint> or <joint>[k])");
+      in.CheckKeys(entry.second, key, {"value", "weight"});
+      CoordinateTask t;
+      t.coordinate = static_cast<int>(it - names.begin());
+      if (entry.second["value"]) t.value = in.Number(entry.second["value"], key + ".value");
+      if (entry.second["weight"]) t.weight = in.Number(entry.second["weight"], key + ".weight");
+      if (!(t.weight >= 0.0)) throw Error(in.Where(entry.second, key) + ": weight must be >= 0");
+      r.tasks.push_back(t);
+    }
+  }
+  r.parameters = ReadGeometry(in, root["geometry"], r.model, r.markers, &r.marker_noise);
+  if (root["robust_loss"]) {
+    r.robust_loss = in.Number(root["robust_loss"], "robust_loss");
+    if (!(r.robust_loss >= 0.0))
+      throw Error(in.Where(root["robust_loss"], "robust_loss") + ": must be >= 0 [m]");
+  }
+  if (const YAML::Node ik = root["ik"]) {
+    in.CheckKeys(ik, "ik", {"threads", "chunk_frames", "max_iterations", "min_markers_per_body"});
+    if (ik["threads"]) r.ik.threads = in.Integer(ik["threads"], "ik.threads", 0);
+    if (ik["chunk_frames"])
+      r.ik.chunk_frames = in.Integer(ik["chunk_frames"], "ik.chunk_frames", 1);
+    if (ik["max_iterations"])
+      r.ik.max_iterations = in.Integer(ik["max_iterations"], "ik.max_iterations", 1);
+    if (ik["min_markers_per_body"])
+      r.ik.min_markers_per_body =
+          in.Integer(ik["min_markers_per_body"], "ik.min_markers_per_body", 1);
+  }
+  if (args.threads > 0) r.ik.threads = args.threads;
+  if (root["calibration_iterations"])
+    r.calibration_iterations =
+        in.Integer(root["calibration_iterations"], "calibration_iterations", 1);
+  if (root["upper_body_markers"])
+    for (const std::string& name : in.Names(root["upper_body_markers"], "upper_body_markers")) {
+      if (r.markers.Find(name) < 0)
+        throw Error(in.Where(root["upper_body_markers"], "upper_body_markers") + ": no marker '" +
+                    name + "' in the marker set");
+      r.upper_body.insert(name);
+    }
+  if (const YAML::Node v = root["video"]) {
+    in.CheckKeys(v, "video", {"every", "width", "height", "fps", "enabled"});
+    if (v["every"]) r.video_every = in.Integer(v["every"], "video.every", 1);
+    if (v["width"]) r.video_width = in.Integer(v["width"], "video.width", 64);
+    if (v["height"]) r.video_height = in.Integer(v["height"], "video.height", 64);
+    if (v["fps"]) r.video_fps = in.Number(v["fps"], "video.fps");
+    if (v["enabled"]) r.video = in.String(v["enabled"], "video.enabled") != "false";
+  }
+  if (args.no_video) r.video = false;
+  return r;
+}
+
+// ---- results ----
+
+struct FrameStats {
+  double rms = kNaN, max = kNaN, lower_rms = kNaN, lower_max = kNaN;
+  int worst = -1, observed = 0;
+};
+
+FrameStats Stats(const Eigen::Ref<const VectorX>& errors, const std::vector<bool>& lower) {
+  FrameStats s;
+  double sq = 0.0, sq_lower = 0.0;
+  int n_lower = 0;
+  for (int m = 0; m < errors.size(); ++m) {
+    const double e = errors[m];
+    if (!std::isfinite(e)) continue;
+    ++s.observed;
+    sq += e * e;
+    if (s.worst < 0 || e > s.max) {
+      s.max = e;
+      s.worst = m;
+    }
+    if (lower[m]) {
+      ++n_lower;
+      sq_lower += e * e;
+      s.lower_max = std::isnan(s.lower_max) ? e : std::max(s.lower_max, e);
+    }
+  }
+  if (s.observed > 0) s.rms = std::sqrt(sq / s.observed);
+  if (n_lower > 0) s.lower_rms = std::sqrt(sq_lower / n_lower);
+  return s;
+}
+
+double Mean(const std::vector<double>& v) {
+  double sum = 0.0;
+  int n = 0;
+  for (double x : v)
+    if (std::isfinite(x)) {
+      sum += x;
+      ++n;
+    }
+  return n > 0 ? sum / n : kNaN;
+}
+
+std::string Cell(double x) { return std::isfinite(x) ? FormatShortest(x) : std::string(); }
+
+void WriteVideo(const Request& r, const Model& model, const Skeleton& skeleton,
+                const SkeletonGeometry& geometry, const Trial& trial, const IkResult& ik,
+                const fs::path& out) {
+  Data data(model);
+  SkeletonWorkspace ws(skeleton);
+  // The camera follows the subject: a box of fixed size about the model's pelvis in each frame,
+  // as tall as the markers over the whole trial.
+  double z_min = kInf, z_max = -kInf;
+  for (int f = 0; f < trial.measured.rows(); ++f)
+    for (int m = 0; m < skeleton.num_markers(); ++m) {
+      const double z = trial.measured(f, 3 * m + 2);
+      if (std::isfinite(z)) {
+        z_min = std::min(z_min, z);
+        z_max = std::max(z_max, z);
+      }
+    }
+  if (!(z_min <= z_max)) {
+    z_min = -1.0;
+    z_max = 1.0;
+  }
+  FramingOptions framing;
+  framing.width = r.video_width;
+  framing.height = r.video_height;
+  framing.view_direction = Vector3(0.45, -1.0, 0.3);
+  const auto camera_at = [&](const Vector3& centre) {
+    BoundingBox box;
+    box.Extend(Vector3(centre.x() - 0.8, centre.y() - 0.8, z_min));
+    box.Extend(Vector3(centre.x() + 0.8, centre.y() + 0.8, z_max));
+    return FrameBox(box, framing);
+  };
+  const Camera first = camera_at(Vector3::Zero());
+  RenderOptions options;
+  options.ground_height = z_min;
+  VideoOptions video;
+  video.fps = r.video_fps;
+  VideoWriter writer((out / "skeleton").string(), first.width, first.height, video);
+  Image image;
+  for (int f = 0; f < ik.q.rows(); f += r.video_every) {
+    const VectorX q = ik.q.row(f).transpose();
+    ComputeForwardKinematics(model, q, &data);
+    ws.Compute(geometry, q.data());
+    const Camera camera = camera_at(data.pose[0].p);
+    std::vector<Vector3> model_markers, measured;
+    for (int m = 0; m < skeleton.num_markers(); ++m) {
+      if (!std::isfinite(ik.marker_error(f, m))) continue;
+      model_markers.push_back(ws.marker(m));
+      measured.push_back(trial.measured.block<1, 3>(f, 3 * m).transpose());
+    }
+    std::ostringstream text;
+    text << "t = " << std::fixed << std::setprecision(3) << trial.time[f] << " s";
+    options.text = text.str();
+    RenderModel(model, data, model_markers, measured, camera, options, &image);
+    writer.Write(image);
+    // A still of the middle of the motion.
+    if (f / r.video_every == (ik.q.rows() - 1) / r.video_every / 2)
+      WritePng((out / "skeleton.png").string(), image);
+  }
+  writer.Close();
+  Progress(kName, "wrote " + writer.Describe());
+}
+
+int Run(const CalibrateArgs& args) {
+  Request r = ReadRequest(args);
+  if (!args.common.out_dir.empty()) PrepareOutputDirectory(args.common.out_dir, "--out");
+  const Skeleton skeleton(r.model, r.markers);
+  const int M = skeleton.num_markers();
+  const SkeletonGeometry nominal = SkeletonGeometry::Nominal(skeleton.num_links(), M);
+
+  // Trials.
+  std::optional<Trial> static_trial;
+  if (r.static_trial) static_trial = LoadTrial(*r.static_trial, skeleton, r.marker_map, r.lab_up);
+  Trial motion = LoadTrial(r.motion, skeleton, r.marker_map, r.lab_up);
+  if (args.max_frames > 0 && motion.time.size() > args.max_frames) {
+    motion.time.conservativeResize(args.max_frames);
+    motion.measured.conservativeResize(args.max_frames, Eigen::NoChange);
+  }
+  Progress(kName, std::to_string(motion.time.size()) + " motion frames, " +
+                      std::to_string(motion.matched) + " of " + std::to_string(M) + " markers in " +
+                      r.motion.file.filename().string());
+
+  IkObjective base = IkObjective::FromModel(skeleton);
+  base.tasks = r.tasks;
+  base.robust_scale = r.robust_loss;
+  IkObjective motion_objective = base;
+  motion_objective.marker_weights = r.motion.weights;
+
+  // Calibration frames: sampled from the static trial and from the motion.
+  const auto t_calibration = std::chrono::steady_clock::now();
+  std::vector<VectorX> rows, weights;
+  if (static_trial) {
+    const int count = std::max(1, r.static_trial->calibration_frames);
+    for (int f : SampleRows(static_cast<int>(static_trial->time.size()), count)) {
+      rows.push_back(static_trial->measured.row(f).transpose());
+      weights.push_back(r.static_trial->weights);
+    }
+  }
+  for (int f : SampleRows(static_cast<int>(motion.time.size()), r.motion.calibration_frames)) {
+    rows.push_back(motion.measured.row(f).transpose());
+    weights.push_back(r.motion.weights);
+  }
+  SkeletonGeometry geometry = nominal;
+  CalibrationResult calibration;
+  const bool calibrate = !rows.empty() && !r.parameters.empty();
+  if (calibrate) {
+    MatrixX measured(rows.size(), 3 * M), frame_weights(rows.size(), M),
+        q_start(rows.size(), skeleton.nv());
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      measured.row(k) = rows[k].transpose();
+      frame_weights.row(k) = weights[k].transpose();
+    }
+    // Start: each frame's inverse kinematics with the nominal geometry.
+    IkOptions start_options = r.ik;
+    start_options.chunk_frames = 1;
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      IkObjective obj = base;
+      obj.marker_weights = weights[k];
+      q_start.row(k) = SolveIkTrial(skeleton, nominal, obj, start_options, measured.row(k)).q;
+    }
+    CalibrationOptions options;
+    options.parameters = r.parameters;
+    options.objective = base;
+    options.frame_marker_weights = frame_weights;
+    options.marker_noise = r.marker_noise;
+    options.max_iterations = r.calibration_iterations;
+    options.threads = std::max(1, r.ik.threads);
+    calibration = Calibrate(skeleton, nominal, measured, q_start, options);
+    geometry = calibration.geometry;
+    Progress(kName, "calibrated " + std::to_string(r.parameters.size()) + " parameters on " +
+                        std::to_string(rows.size()) + " frames: " + calibration.report);
+  }
+  const double calibration_time = Seconds(t_calibration);
+
+  // Inverse kinematics of every motion frame with the calibrated geometry.
+  const auto t_ik = std::chrono::steady_clock::now();
+  const IkResult ik = SolveIkTrial(skeleton, geometry, motion_objective, r.ik, motion.measured);
+  const double ik_time = Seconds(t_ik);
+  const int F = static_cast<int>(motion.time.size());
+  const double fps = F / std::max(ik_time, 1e-9);
+
+  // Statistics.
+  std::vector<bool> lower(M);
+  for (int m = 0; m < M; ++m) lower[m] = r.upper_body.count(r.markers.markers[m].name) == 0;
+  std::vector<FrameStats> stats(F);
+  std::vector<double> rms(F), max(F), lower_rms(F), lower_max(F);
+  int underdetermined_frames = 0;
+  for (int f = 0; f < F; ++f) {
+    stats[f] = Stats(ik.marker_error.row(f).transpose(), lower);
+    rms[f] = stats[f].rms;
+    max[f] = stats[f].max;
+    lower_rms[f] = stats[f].lower_rms;
+    lower_max[f] = stats[f].lower_max;
+    underdetermined_frames += !ik.underdetermined_bodies[f].empty();
+  }
+  std::vector<double> marker_rms(M, kNaN), marker_max(M, kNaN);
+  std::vector<int> marker_frames(M, 0);
+  for (int m = 0; m < M; ++m) {
+    double sq = 0.0;
+    for (int f = 0; f < F; ++f) {
+      const double e = ik.marker_error(f, m);
+      if (!std::isfinite(e)) continue;
+      sq += e * e;
+      ++marker_frames[m];
+      marker_max[m] = std::isnan(marker_max[m]) ? e : std::max(marker_max[m], e);
+    }
+    if (marker_frames[m] > 0) marker_rms[m] = std::sqrt(sq / marker_frames[m]);
+  }
+  const Model calibrated_model = skeleton.ScaledModel(geometry);
+  const MarkerSet calibrated_markers = skeleton.ScaledMarkers(geometry);
+
+  std::ostringstream report;
+  report << std::setprecision(4) << "motion frames " << F << ", mean frame RMS "
+         << 100.0 * Mean(rms) << " cm, mean frame max " << 100.0 * Mean(max)
+         << " cm, lower-body RMS " << 100.0 * Mean(lower_rms) << " cm, lower-body max "
+         << 100.0 * Mean(lower_max) << " cm\n"
+         << "calibration " << calibration_time << " s, IK " << ik_time << " s (" << fps
+         << " frames/s, " << (r.ik.threads == 1 ? 1 : r.ik.threads) << " thread(s))\n";
+  if (underdetermined_frames > 0)
+    report << underdetermined_frames << " frame(s) with too few markers on a body (frames.csv)\n";
+  std::cout << report.str();
+
+  if (args.common.out_dir.empty()) return kExitSuccess;
+  const fs::path out = args.common.out_dir;
+  WriteUrdf(calibrated_model, (out / "model.urdf").string());
+  WriteMarkerSet(out / "markers.yaml", calibrated_markers);
+  {
+    std::ostringstream s;
+    s << "parameter,value,nominal\n";
+    const VectorX g = Skeleton::ExtractParameters(r.parameters, geometry);
+    for (std::size_t k = 0; k < r.parameters.size(); ++k)
+      s << r.parameters[k].name << "," << FormatShortest(g[k]) << ","
+        << FormatShortest(r.parameters[k].nominal()) << "\n";
+    WriteFileAtomically(out / "geometry.csv", s.str());
+  }
+  TimeTable angles;
+  angles.name = "motid calibrate: joint coordinates";
+  angles.labels = CoordinateNames(r.model);
+  angles.time = motion.time;
+  angles.values = ik.q;
+  angles.in_degrees = false;
+  WriteOpenSimTable(out / "angles.mot", angles);
+  WriteCsv(out / "angles.csv", angles);
+  {
+    std::ostringstream s;
+    s << "time,rms_m,max_m,worst_marker,lower_body_rms_m,lower_body_max_m,observed_markers,cost,"
+         "iterations,underdetermined_bodies\n";
+    for (int f = 0; f < F; ++f) {
+      std::string bodies;
+      for (const std::string& b : ik.underdetermined_bodies[f])
+        bodies += (bodies.empty() ? "" : " ") + b;
+      s << FormatShortest(motion.time[f]) << "," << Cell(rms[f]) << "," << Cell(max[f]) << ","
+        << (stats[f].worst >= 0 ? r.markers.markers[stats[f].worst].name : "") << ","
+        << Cell(lower_rms[f]) << "," << Cell(lower_max[f]) << "," << stats[f].observed << ","
+        << FormatShortest(ik.cost[f]) << "," << ik.iterations[f] << "," << bodies << "\n";
+    }
+    WriteFileAtomically(out / "frames.csv", s.str());
+  }
+  {
+    std::ostringstream s;
+    s << "time,marker,error_m\n";
+    for (int f = 0; f < F; ++f)
+      for (int m = 0; m < M; ++m)
+        if (motion_objective.marker_weights[m] > 0.0)
+          s << FormatShortest(motion.time[f]) << "," << r.markers.markers[m].name << ","
+            << Cell(ik.marker_error(f, m)) << "\n";
+    WriteFileAtomically(out / "markers.csv", s.str());
+    std::ostringstream t;
+    t << "marker,rms_m,max_m,frames\n";
+    for (int m = 0; m < M; ++m)
+      if (motion_objective.marker_weights[m] > 0.0)
+        t << r.markers.markers[m].name << "," << Cell(marker_rms[m]) << "," << Cell(marker_max[m])
+          << "," << marker_frames[m] << "\n";
+    WriteFileAtomically(out / "marker_summary.csv", t.str());
+  }
+  {
+    std::ostringstream s;
+    JsonWriter json(&s);
+    json.BeginObject();
+    json.Member("frames", F);
+    json.Member("mean_frame_rms_m", Mean(rms));
+    json.Member("mean_frame_max_m", Mean(max));
+    json.Member("max_frame_rms_m", *std::max_element(rms.begin(), rms.end()));
+    json.Member("mean_lower_body_rms_m", Mean(lower_rms));
+    json.Member("mean_lower_body_max_m", Mean(lower_max));
+    json.Member("underdetermined_frames", underdetermined_frames);
+    {
+      // The frames in which every body is determined by its markers.
+      std::vector<double> complete_rms, complete_max;
+      for (int f = 0; f < F; ++f)
+        if (ik.underdetermined_bodies[f].empty()) {
+          complete_rms.push_back(rms[f]);
+          complete_max.push_back(max[f]);
+        }
+      json.Member("complete_frames", static_cast<int>(complete_rms.size()));
+      json.Member("mean_complete_frame_rms_m", Mean(complete_rms));
+      json.Member("mean_complete_frame_max_m", Mean(complete_max));
+    }
+    json.Member("calibration_frames", static_cast<int>(rows.size()));
+    json.Member("calibration_parameters", static_cast<int>(r.parameters.size()));
+    json.Member("calibration_wall_time_s", calibration_time);
+    json.Member("calibration_iterations", calibrate ? calibration.iterations : 0);
+    json.Key("calibration_converged");
+    json.Bool(calibrate && calibration.converged);
+    json.Member("ik_wall_time_s", ik_time);
+    json.Member("ik_frames_per_second", fps);
+    json.Member("ik_threads", r.ik.threads);
+    json.Member("ik_mean_iterations", ik.iterations.cast<double>().mean());
+    json.Key("scale");
+    json.BeginObject();
+    for (int i = 0; i < skeleton.num_links(); ++i)
+      if (geometry.scale[i] != Vector3::Ones())
+        json.Member(r.model.link(i).name, geometry.scale[i]);
+    json.EndObject();
+    json.Key("markers");
+    json.BeginObject();
+    for (int m = 0; m < M; ++m) {
+      if (motion_objective.marker_weights[m] <= 0.0) continue;
+      json.Key(r.markers.markers[m].name);
+      json.BeginObject();
+      json.Member("rms_m", marker_rms[m]);
+      json.Member("max_m", marker_max[m]);
+      json.Member("frames", marker_frames[m]);
+      json.EndObject();
+    }
+    json.EndObject();
+    json.EndObject();
+    s << "\n";
+    WriteFileAtomically(out / "summary.json", s.str());
+  }
+  {
+    std::vector<PlotSeries> series(3);
+    series[0].label = "frame RMS";
+    series[1].label = "frame max";
+    series[2].label = "lower-body RMS";
+    for (int f = 0; f < F; ++f) {
+      for (auto& s : series) s.x.push_back(motion.time[f]);
+      series[0].y.push_back(100.0 * rms[f]);
+      series[1].y.push_back(100.0 * max[f]);
+      series[2].y.push_back(100.0 * lower_rms[f]);
+    }
+    PlotOptions o;
+    o.title = "marker residuals after calibration";
+    o.x_label = "time [s]";
+    o.y_label = "marker error [cm]";
+    WritePlot((out / "residuals.png").string(), series, o);
+  }
+  if (r.video) WriteVideo(r, calibrated_model, skeleton, geometry, motion, ik, out);
+  Progress(kName, "wrote " + out.string());
+  return kExitSuccess;
+}
+
+}  // namespace
+
+SubcommandAction AddCalibrateCommand(CLI::App* command) {
+  auto args = std::make_shared<CalibrateArgs>();
+  AddCommonOptions(command, &args->common);
+  command->add_option("--frames", args->max_frames,
+                      "use only the first N frames of the motion's time range (0: all)");
+  command->add_option("--threads", args->threads,
+                      "worker threads of the inverse kinematics (overrides ik.threads)");
+  command->add_flag("--no-video", args->no_video, "skip the skeleton video");
+  return [args] { return Run(*args); };
+}
+
+}  // namespace motid::app
