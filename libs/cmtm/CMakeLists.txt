@@ -1,5 +1,6 @@
 motid_add_library(cmtm
   SOURCES src/data.cc src/inverse_dynamics.cc src/jacobian_terms.cc src/jacobians.cc
+          src/torque_columns.cc
           src/kinematics.cc src/classical_derivatives.cc
   PUBLIC_DEPS motid::model)
 
@@ -13,6 +14,6 @@ if(MOTID_BUILD_TESTS)
     DEPS motid::cmtm motid::test_support motid::kdl_support)
 endif()
 if(MOTID_BUILD_TESTS)
-  motid_add_test(cmtm_jacobians_test SOURCES tests/jacobians_test.cc
+  motid_add_test(cmtm_jacobians_test SOURCES tests/jacobians_test.cc tests/jacobian_kernels_test.cc
     DEPS motid::cmtm motid::test_support motid::autodiff_support)
 endif()

@@ -1,5 +1,7 @@
 #include "motid/cmtm/data.h"
 
+#include <algorithm>
+
 namespace motid {
 
 Data::Data(const Model& model) {
@@ -21,9 +23,10 @@ Data::Data(const Model& model) {
   W.assign(n, Vector6::Zero());
   SY = MatrixX::Zero(12, nv);
   TU = MatrixX::Zero(12, nv);
+  ST = MatrixX::Zero(nv, 6);
   M_world.assign(n, SpatialInertia());
   Mc_world.assign(n, SpatialInertia());
-  Psym_world.assign(n, Matrix6::Zero());
+  Mcdot_world.assign(n, SpatialInertia());
   hc_world.assign(n, Vector6::Zero());
   f_joint_world.assign(n, Vector6::Zero());
   BA = MatrixX::Zero(nv, 12);
@@ -32,6 +35,11 @@ Data::Data(const Model& model) {
   path_s.assign(n, Vector6::Zero());
   Q.resize(n);
   for (int i = 0; i < n; ++i) Q[i].setIdentity(3 * model.link(i).nv, 3 * model.link(i).nv);
+  for (int i = 0; i < n; ++i) {
+    const JointType type = model.joint_type(i);
+    if (type == JointType::kSpherical || type == JointType::kFree) mapped_links.push_back(i);
+  }
+  map_scratch = MatrixX::Zero(std::max(18, nv), 18);
 
   X_rel.assign(n, Cmtm());
 }

@@ -5,6 +5,7 @@
 #include <cassert>
 
 #include "motid/spatial/motion.h"
+#include "torque_columns.h"
 
 namespace motid {
 
@@ -38,13 +39,41 @@ void MapRow(const CoordinateMap& Q, int nv, int iv, Row&& row) {
 // J <- J blockdiag(Q) in the [theta | psi | psidot] layout (no allocation).
 void ApplyCoordinateMaps(const Model& model, const Data& d, Eigen::Ref<MatrixX> J) {
   const int nv = model.nv();
-  for (int k = 0; k < model.num_links(); ++k) {
+  for (const int k : d.mapped_links) {
     const JointType type = model.joint_type(k);
     const int iv = model.link(k).idx_v;
     if (type == JointType::kSpherical) {
       for (int r = 0; r < J.rows(); ++r) MapRow<3>(d.Q[k], nv, iv, J.row(r));
     } else if (type == JointType::kFree) {
       for (int r = 0; r < J.rows(); ++r) MapRow<6>(d.Q[k], nv, iv, J.row(r));
+    }
+  }
+}
+
+// The same for the nv rows of the full torque Jacobian. Q is block lower-triangular in 3x3
+// blocks, and many of those blocks are zero (a free joint has 13 of 21), so the joint's columns,
+// copied to Data's scratch block, are combined three at a time with the non-zero blocks only.
+void ApplyCoordinateMapsByColumns(const Model& model, Data* d, Eigen::Ref<MatrixX> J) {
+  const int nv = model.nv();
+  const Eigen::Index rows = J.rows();
+  assert(rows <= d->map_scratch.rows());
+  for (const int k : d->mapped_links) {
+    const Link& L = model.link(k);
+    const int m = L.nv;  // 3-column groups: m / 3 per variable block, m in all
+    const CoordinateMap& Q = d->Q[k];
+    auto in = d->map_scratch.topRows(rows);
+    int col[6];
+    for (int g = 0; g < m; ++g) {
+      col[g] = (g / (m / 3)) * nv + L.idx_v + 3 * (g % (m / 3));
+      in.middleCols<3>(3 * g) = J.middleCols<3>(col[g]);
+    }
+    for (int g = 0; g < m; ++g) {
+      auto out = J.middleCols<3>(col[g]);
+      out.setZero();
+      for (int a = 0; a < m; ++a) {
+        const Matrix3 B = Q.block<3, 3>(3 * a, 3 * g);
+        if (!B.isZero(0.0)) out.noalias() += in.middleCols<3>(3 * a).lazyProduct(B);
+      }
     }
   }
 }
@@ -111,8 +140,12 @@ void GetJointForceJacobian(const Model& model, const Data& d, int j, JacobianVar
   N.setZero();
   const Transform& Aj = d.pose[j];
   const SpatialInertia& Mc = d.Mc_world[j];
-  // P_j = Dc_j - Mc_j [V_j.] (see jacobian_terms.cc)
-  const Matrix6 P = d.Psym_world[j] - ForceCross(d.hc_world[j]);
+  // P_j = Dc_j - Mc_j [V_j.] = Mcdot_j - [hc_j.^] (see jacobian_terms.cc)
+  const SpatialInertia& Mcdot = d.Mcdot_world[j];
+  const Vector6& hc = d.hc_world[j];
+  const auto P = [&](const Vector6& x) -> Vector6 {
+    return Mcdot * x - MotionCrossTranspose(x, hc);
+  };
   // k in P^(j): Hhat_j J_(j,k) (Eq. 78, first case); in the world
   // Dc_j (T) + Mc_j (U - [V_j.] T) = P_j T + Mc_j U, and likewise for the psi columns.
   for (int k = j; k >= 0; k = model.parent(k)) {
@@ -120,8 +153,8 @@ void GetJointForceJacobian(const Model& model, const Data& d, int j, JacobianVar
     for (int m = 0; m < L.nv; ++m) {
       const int c = L.idx_v + m;
       const WorldColumns w = Columns(d, c);
-      N.col(c) = Aj.ActInverseForce(P * w.t + Mc * w.u);
-      N.col(nv + c) = Aj.ActInverseForce(P * w.s + Mc * w.y);
+      N.col(c) = Aj.ActInverseForce(P(w.t) + Mc * w.u);
+      N.col(nv + c) = Aj.ActInverseForce(P(w.s) + Mc * w.y);
       N.col(2 * nv + c) = Aj.ActInverseForce(Mc * w.s);
     }
   }
@@ -139,6 +172,16 @@ void GetJointForceJacobian(const Model& model, const Data& d, int j, JacobianVar
 
 namespace {
 
+// The coordinates of link k and of its subtree, [idx_v(k), *end), when the subtree's links follow
+// k without a gap (always for chains, and for trees numbered depth first).
+bool SubtreeCoordinates(const Model& model, int k, int* end) {
+  const std::vector<int>& sub = model.subtree(k);
+  const int last = sub.empty() ? k : sub.back();
+  if (last - k != static_cast<int>(sub.size())) return false;
+  *end = model.link(last).idx_v + model.link(last).nv;
+  return true;
+}
+
 // Row `row` (a coordinate of link j) of the tangent torque Jacobian, written to `out` (3nv):
 // ancestors and self by [b a] . [T; U], [b a] . [S; Y], a . S; descendants by S^T F (Eq. 78).
 template <typename Row>
@@ -154,6 +197,15 @@ void TorqueRow(const Model& model, const Data& d, int j, int row, Row&& out) {
     }
   }
   const Vector6 s = d.SY.col(row).head<6>();
+  const Link& Lj = model.link(j);
+  int end = 0;
+  if (SubtreeCoordinates(model, j, &end)) {
+    const int begin = Lj.idx_v + Lj.nv;
+    for (int b = 0; b < 3; ++b)
+      out.segment(b * nv + begin, end - begin).noalias() =
+          s.transpose() * d.F.middleCols(b * nv + begin, end - begin);
+    return;
+  }
   for (const int k : model.subtree(j)) {
     const Link& L = model.link(k);
     for (int c = L.idx_v; c < L.idx_v + L.nv; ++c) {
@@ -181,38 +233,66 @@ void GetTorqueJacobian(const Model& model, Data* d, JacobianVariables vars,
   assert(d->terms_with_dynamics);
   const int nv = model.nv();
   assert(dtau.rows() == nv && dtau.cols() == 3 * nv);
-  if (!model.is_chain()) {
-    // Trees: visit only the non-zero pairs (ancestors and descendants of each row's link).
-    dtau.setZero();
-    for (int j = 0; j < model.num_links(); ++j) {
-      const Link& Lj = model.link(j);
-      for (int r = Lj.idx_v; r < Lj.idx_v + Lj.nv; ++r) TorqueRow(model, *d, j, r, dtau.row(r));
-    }
-  } else {
-    // Chains: every lower-triangle entry is an ancestor pair and every strict upper-triangle
-    // entry a descendant pair, so both are blocked matrix products.
-    auto theta = dtau.leftCols(nv);
-    auto psi = dtau.middleCols(nv, nv);
-    auto psidot = dtau.rightCols(nv);
-    const auto S_T = d->SY.topRows<6>().transpose();
-    theta.triangularView<Eigen::Lower>() = d->BA * d->TU;
-    psi.triangularView<Eigen::Lower>() = d->BA * d->SY;
-    psidot.triangularView<Eigen::Lower>() = d->BA.rightCols<6>() * d->SY.topRows<6>();
-    theta.triangularView<Eigen::StrictlyUpper>() = S_T * d->F.leftCols(nv);
-    psi.triangularView<Eigen::StrictlyUpper>() = S_T * d->F.middleCols(nv, nv);
-    psidot.triangularView<Eigen::StrictlyUpper>() = psidot.transpose();
-    // A multi-DOF joint's own block follows the ancestor formula above its diagonal too.
-    for (int j = 0; j < model.num_links(); ++j) {
-      const Link& Lj = model.link(j);
-      for (int r = Lj.idx_v; r < Lj.idx_v + Lj.nv; ++r) {
-        for (int c = r + 1; c < Lj.idx_v + Lj.nv; ++c) {
-          dtau(r, c) = d->BA.row(r).dot(d->TU.col(c).transpose());
-          dtau(r, nv + c) = d->BA.row(r).dot(d->SY.col(c).transpose());
+  // Column by column: the rows of the column's own link and its subtree follow the ancestor
+  // formula of Eq. 78, the rows of its strict ancestors the descendant formula, all other rows
+  // are zero. On chains (and depth-first trees) the first set is a contiguous range of rows.
+  // Columns run in link order, so an ancestor row's psidot entry is already known from the
+  // symmetric mass matrix (the same product a_c . S_r).
+  const bool chain = model.is_chain();
+  if (!chain) dtau.setZero();
+  const double* BA = d->BA.data();
+  const double* ST = d->ST.data();
+  const Eigen::Index stride = dtau.outerStride();
+  const double* psidot_block = dtau.col(2 * nv).data();
+  const internal::TorqueColumnKernels& kernels =
+      internal::TorqueColumnKernelsFor(internal::SelectedIsa());
+  for (int k = 0; k < model.num_links(); ++k) {
+    const Link& L = model.link(k);
+    if (L.nv == 0) continue;
+    int end = 0;
+    const bool contiguous = SubtreeCoordinates(model, k, &end);
+    for (int c = L.idx_v; c < L.idx_v + L.nv; ++c) {
+      double* th = dtau.col(c).data();
+      double* ps = dtau.col(nv + c).data();
+      double* pd = dtau.col(2 * nv + c).data();
+      const double* tu = d->TU.col(c).data();
+      const double* sy = d->SY.col(c).data();
+      if (contiguous) {
+        kernels.subtree_rows(BA, nv, tu, sy, L.idx_v, end, th, ps, pd);
+      } else {
+        kernels.subtree_rows(BA, nv, tu, sy, L.idx_v, L.idx_v + L.nv, th, ps, pd);
+        for (const int i : model.subtree(k)) {
+          const Link& Li = model.link(i);
+          kernels.subtree_rows(BA, nv, tu, sy, Li.idx_v, Li.idx_v + Li.nv, th, ps, pd);
         }
+      }
+      const double* f0 = d->F.col(c).data();
+      const double* f1 = d->F.col(nv + c).data();
+      const auto ancestor_rows = [&](int r0, int r1) {
+        kernels.ancestor_rows(ST, nv, f0, f1, r0, r1, th, ps);
+        for (int r = r0; r < r1; ++r) pd[r] = psidot_block[r * stride + c];
+      };
+      if (chain) {
+        ancestor_rows(0, L.idx_v);
+      } else {
+        // Runs of ancestors with adjacent coordinates (a limb's chain) in one call each.
+        int r1 = -1, r0 = -1;
+        for (int a = L.parent; a >= 0; a = model.parent(a)) {
+          const Link& La = model.link(a);
+          if (La.nv == 0) continue;
+          if (La.idx_v + La.nv == r0) {
+            r0 = La.idx_v;
+            continue;
+          }
+          if (r0 >= 0) ancestor_rows(r0, r1);
+          r0 = La.idx_v;
+          r1 = La.idx_v + La.nv;
+        }
+        if (r0 >= 0) ancestor_rows(r0, r1);
       }
     }
   }
-  if (vars == JacobianVariables::kCoordinates) ApplyCoordinateMaps(model, *d, dtau);
+  if (vars == JacobianVariables::kCoordinates) ApplyCoordinateMapsByColumns(model, d, dtau);
 }
 
 void GetTorqueJacobianTransposeProduct(const Model& model, Data* d,

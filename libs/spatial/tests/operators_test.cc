@@ -200,3 +200,41 @@ TEST(SpatialInertia, StructuredProductWithMotionCross) {
 }
 }  // namespace
 }  // namespace motid
+
+namespace motid {
+namespace {
+// The rate of the world-frame inertia of a moving body, A^-T M A^-1 along A(t), equals the
+// zero-mass inertia InertiaRate(M^w, V) for the world twist V = A v (Eq. 9: dA/dt = A [v.]).
+TEST(SpatialInertia, RateIsZeroMassInertia) {
+  std::mt19937_64 rng(24);
+  for (int s = 0; s < kSeeds; ++s) {
+    const SpatialInertia I = RandomInertia(rng);
+    const Vector6 x = test::RandomVector6(rng);
+    const Matrix6 dense = -(MotionCross(x).transpose() * I.Matrix() + I.Matrix() * MotionCross(x));
+    const SpatialInertia rate = InertiaRate(I, x);
+    EXPECT_EQ(rate.mass(), 0.0);
+    EXPECT_LT((rate.Matrix() - dense).norm(), 1e-13);
+    EXPECT_LT((rate * x - dense * x).norm(), 1e-13);
+
+    const Matrix3 R0 = ExpSO3(RandomVector3(rng));
+    const Vector3 w1 = RandomVector3(rng), p0 = RandomVector3(rng), p1 = RandomVector3(rng);
+    auto pose = [&](double t) { return Transform(R0 * ExpSO3(t * w1), p0 + t * p1); };
+    auto world = [&](double t) {
+      const Transform A = pose(t);
+      return I.Transformed(A.R, A.p).Matrix();
+    };
+    const double t = 0.4, h = 1e-5;
+    const Transform A = pose(t);
+    Vector6 v;  // body twist of A(t)
+    v << A.R.transpose() * p1, (ExpSO3(t * w1).transpose() * w1);
+    const Vector6 V = A.Act(v);
+    const Matrix6 fd = (world(t + h) - world(t - h)) / (2 * h);
+    EXPECT_LT((InertiaRate(I.Transformed(A.R, A.p), V).Matrix() - fd).norm(), 1e-7);
+    // Rates of bodies add like inertias.
+    SpatialInertia sum = I;
+    sum += rate;
+    EXPECT_LT((sum.Matrix() - I.Matrix() - rate.Matrix()).norm(), 1e-14);
+  }
+}
+}  // namespace
+}  // namespace motid

@@ -46,11 +46,14 @@ class Data {
   /// U = [W_p.] S + [V_p.] T (p the parent of k; V, W of the world are 0 and the base
   /// acceleration). 12 x nv each.
   MatrixX SY, TU;
+  /// S^T, nv x 6 (row c = S of coordinate c), for products that run over coordinates.
+  MatrixX ST;
   std::vector<SpatialInertia> M_world;   ///< single link inertia A^-T M A^-1
   std::vector<SpatialInertia> Mc_world;  ///< composite inertia Mhat (Eq. 97), world frame
-  /// P = Dhat - Mhat [V.] in the world frame (Dhat of Eq. 98), held as P = Psym - [hc.^]: Psym
-  /// symmetric and hc the composite momentum, because P_j sums a per-link term over the subtree.
-  std::vector<Matrix6> Psym_world;
+  /// P = Dhat - Mhat [V.] in the world frame (Dhat of Eq. 98), held as P = Mcdot - [hc.^]:
+  /// Mcdot the rate of change of Mc (a zero-mass inertia, see InertiaRate) and hc the composite
+  /// momentum, because P_j sums a per-link term over the subtree.
+  std::vector<SpatialInertia> Mcdot_world;
   std::vector<Vector6> hc_world;
   std::vector<Vector6> f_joint_world;  ///< A_i^-T f_i^{p(i)}
   /// Torque-row factors, nv x 12: row c = [b_c a_c] with a = S^T Mhat, b = S^T (Dhat - Mhat [V.]).
@@ -61,6 +64,8 @@ class Data {
   std::vector<Eigen::Matrix<double, 12, 1>> subtree_ba;  ///< scratch of the transpose product
   std::vector<Vector6> path_s;                           ///< scratch of the transpose product
   std::vector<CoordinateMap> Q;                          ///< joint maps (spherical and free joints)
+  std::vector<int> mapped_links;  ///< links whose joint map is not the identity (spherical, free)
+  MatrixX map_scratch;            ///< the columns of one mapped joint, max(18, nv) x 18 (scratch)
 
   // ---- CMTM chain product (ComputeForwardKinematicsByCmtm) ----
   std::vector<Cmtm> X;      ///< X_i (Eq. 40)

@@ -47,12 +47,36 @@ class SpatialInertia {
   SpatialInertia operator+(const SpatialInertia& other) const {
     return FromStandard(m_ + other.m_, h_ + other.h_, io_ + other.io_);
   }
+  SpatialInertia& operator+=(const SpatialInertia& other) {
+    m_ += other.m_;
+    h_ += other.h_;
+    io_ += other.io_;
+    return *this;
+  }
 
  private:
   double m_ = 0.0;
   Vector3 h_ = Vector3::Zero();
   Matrix3 io_ = Matrix3::Zero();
 };
+
+/// The rate of change of M for a body moving with twist v, both in the same fixed frame:
+/// -([v.]^T M + M [v.]). It has the form of a spatial inertia of zero mass (first moment
+/// m v_lin + omega x h, inertia [omega x] Io - Io [omega x] - (v_lin h^T + h v_lin^T) +
+/// 2 (h . v_lin) E), so sums and products keep the 10-parameter form.
+inline SpatialInertia InertiaRate(const SpatialInertia& M, const Vector6& v) {
+  const auto u = v.head<3>();
+  const auto w = v.tail<3>();
+  const Vector3& h = M.first_moment();
+  const Matrix3& io = M.inertia_origin();
+  Matrix3 c;  // [omega x] Io
+  for (int k = 0; k < 3; ++k) c.col(k) = w.cross(io.col(k));
+  Matrix3 rate = c + c.transpose();
+  const Matrix3 uh = u * h.transpose();
+  rate -= uh + uh.transpose();
+  rate.diagonal().array() += 2.0 * h.dot(u);
+  return SpatialInertia::FromStandard(0.0, M.mass() * u + w.cross(h), rate);
+}
 
 /// M [x.] for a spatial inertia M and a motion vector x, by 3x3 blocks.
 Matrix6 InertiaTimesMotionCross(const SpatialInertia& M, const Vector6& x);
