@@ -14,10 +14,11 @@ add_executable(motid
   optimize_command.cc
   render_command.cc
   identify_command.cc
-  calibrate_command.cc)
-
+  calibrate_command.cc
+  excite_command.cc)
 target_include_directories(motid PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}"
                                          "${CMAKE_CURRENT_BINARY_DIR}/generated")
-target_link_libraries(motid PRIVATE motid::cmtm motid::io motid::motion motid::viz motid::ident motid::calib CLI11::CLI11 yaml-cpp
-                                    motid_build_options)
+target_link_libraries(motid PRIVATE
+  motid::cmtm motid::io motid::motion motid::viz motid::ident motid::calib motid::excite
+  CLI11::CLI11 yaml-cpp motid_build_options)
 install(TARGETS motid RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -10,6 +10,7 @@
 #include "common.h"
 #include "convert_command.h"
 #include "eval_command.h"
+#include "excite_command.h"
 #include "identify_command.h"
 #include "jacobian_command.h"
 #include "optimize_command.h"
@@ -35,6 +36,8 @@ constexpr Subcommand kSubcommands[] = {
      &AddIdentifyCommand},
     {"calibrate", "a subject-specific skeleton and joint angles from marker trials",
      &AddCalibrateCommand},
+    {"excite", "an exciting trajectory for identification within the robot's limits",
+     &AddExciteCommand},
 };
 
 void PrintError(std::string_view prefix, std::string_view message) {
