@@ -4,12 +4,16 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <random>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -20,9 +24,11 @@
 #include "motid/cmtm/inverse_dynamics.h"
 #include "motid/cmtm/jacobians.h"
 #include "motid/cmtm/kinematics.h"
+#include "motid/io/marker_set.h"
 #include "motid/io/marker_trajectories.h"
 #include "motid/io/trc.h"
 #include "motid/model/builders.h"
+#include "motid/model/urdf.h"
 
 namespace motid {
 namespace {
@@ -448,9 +454,6 @@ TEST_F(AppTest, ConvertC3dOfTheSharedWalkingTrial) {
 }  // namespace motid
 
 // ---- motid render ----
-#include <array>
-#include <cstdint>
-#include <stdexcept>
 
 namespace motid {
 namespace {
@@ -947,9 +950,6 @@ TEST_F(AppTest, OptimizeBadConfigsNameTheKeyPath) {
 }  // namespace motid
 
 // ---- motid identify ----
-#include <random>
-
-#include "motid/model/urdf.h"
 
 namespace motid {
 namespace {
@@ -1200,7 +1200,6 @@ TEST_F(AppTest, IdentifyTheFrankaPandaRun) {
 }  // namespace motid
 
 // ---- motid calibrate ----
-#include "motid/io/marker_set.h"
 
 namespace motid {
 namespace {
