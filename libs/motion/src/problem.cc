@@ -319,7 +319,8 @@ double MotionProblem::EvaluateChunk(const VectorX& z, int begin, int end, Vector
       if (!grad || gy.isZero(0.0)) continue;
       // Chain dc/dy into dc/dx (coordinates) or into per-link link-motion weights.
       auto& wl = NeedsTrueAcceleration(term.quantity) ? w->w_kin : w->w_dyn;
-      const Matrix3& R = d.pose[link].R;
+      // Joint quantities have no link (link = -1): R and G serve the link quantities only.
+      const Matrix3 R = link >= 0 ? d.pose[link].R : Matrix3::Identity();
       const Vector3 G = R.transpose() * gy.head<3>();  // dc/dy in the link frame
       switch (term.quantity) {
         case Quantity::kJointPosition:
