@@ -104,15 +104,7 @@ class Reader {
   /// A path relative to the project root; "../shared/..." is taken from $MOTID_SHARED when set.
   fs::path Path(const YAML::Node& node, const std::string& key) const {
     const std::string text = String(node, key);
-    const char* shared = std::getenv("MOTID_SHARED");
-    fs::path path;
-    if (shared && *shared && text.rfind("../shared/", 0) == 0) {
-      path = fs::path(shared) / text.substr(10);
-    } else {
-      path = fs::path(text);
-      if (path.is_relative()) path = root_ / path;
-    }
-    path = path.lexically_normal();
+    const fs::path path = ResolveConfigPath(text, root_);
     std::error_code ec;
     if (!fs::is_regular_file(path, ec))
       throw Error(Where(node, key) + ": no such file " + path.string());

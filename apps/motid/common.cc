@@ -9,6 +9,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iostream>
@@ -248,6 +249,20 @@ void WriteFileAtomically(const std::filesystem::path& path, std::string_view con
     ::unlink(tmp.c_str());
     ThrowSystemError("cannot rename '" + tmp.string() + "' to '" + path.string() + "'", error);
   }
+}
+
+std::filesystem::path ResolveConfigPath(const std::string& text,
+                                        const std::filesystem::path& root) {
+  constexpr std::string_view kShared = "../shared/";
+  const char* shared = std::getenv("MOTID_SHARED");
+  std::filesystem::path path;
+  if (shared && *shared && text.rfind(kShared, 0) == 0) {
+    path = std::filesystem::path(shared) / text.substr(kShared.size());
+  } else {
+    path = text;
+    if (path.is_relative()) path = root / path;
+  }
+  return path.lexically_normal();
 }
 
 std::string FormatShortest(double x) {

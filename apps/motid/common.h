@@ -118,6 +118,11 @@ void PrepareOutputDirectory(const std::filesystem::path& dir, std::string_view w
 /// then renamed over `path`. Throws std::runtime_error on failure and leaves no temporary behind.
 void WriteFileAtomically(const std::filesystem::path& path, std::string_view contents);
 
+/// A file named in a config: relative paths are relative to `root` (the project root the config
+/// names), except that "../shared/..." is taken from $MOTID_SHARED when that is set, so that the
+/// shared datasets can live elsewhere. The result is lexically normal; it need not exist.
+std::filesystem::path ResolveConfigPath(const std::string& text, const std::filesystem::path& root);
+
 /// Shortest decimal text that reads back as exactly `x` ("nan", "inf" for non-finite values).
 std::string FormatShortest(double x);
 

@@ -107,9 +107,7 @@ class Reader {
     return v;
   }
   fs::path Path(const YAML::Node& node, const std::string& key) const {
-    fs::path p = String(node, key);
-    if (p.is_relative()) p = root_ / p;
-    p = p.lexically_normal();
+    const fs::path p = ResolveConfigPath(String(node, key), root_);
     if (!fs::exists(p)) throw Error(Where(node, key) + ": no such file " + p.string());
     return p;
   }
