@@ -12,6 +12,7 @@ add_executable(motid
   jacobian_command.cc
   convert_command.cc
   optimize_command.cc
+  optimize_config.cc
   render_command.cc
   identify_command.cc
   calibrate_command.cc
