@@ -14,6 +14,6 @@ if(MOTID_BUILD_TESTS)
     DEPS motid::cmtm motid::test_support motid::kdl_support)
 endif()
 if(MOTID_BUILD_TESTS)
-  motid_add_test(cmtm_jacobians_test SOURCES tests/jacobians_test.cc tests/jacobian_kernels_test.cc
+  motid_add_test(cmtm_jacobians_test SOURCES tests/jacobians_test.cc tests/jacobian_kernels_test.cc tests/coupled_joint_test.cc
     DEPS motid::cmtm motid::test_support motid::autodiff_support)
 endif()

@@ -28,6 +28,10 @@ Skeleton::Skeleton(const Model& model, const MarkerSet& markers)
       throw Error("marker '" + markers_.markers[m].name + "': no link '" +
                   markers_.markers[m].link + "' in model " + model_.name());
   }
+  for (int i = 0; i < model_.num_links(); ++i)
+    if (model_.joint_type(i) == JointType::kCoupled)
+      throw Error("skeleton calibration: joint '" + model_.link(i).joint_name + "' of model " +
+                  model_.name() + " is a coupled joint, which it does not support");
   path_.resize(model_.num_links());
   for (int i = 0; i < model_.num_links(); ++i)
     for (int j = i; j >= 0; j = model_.parent(j)) path_[i].push_back(j);
@@ -154,6 +158,8 @@ void SkeletonWorkspace::Compute(const SkeletonGeometry& geometry, const double* 
         Jr_[i] = RightJacobianSO3(r);
         break;
       }
+      case JointType::kCoupled:  // rejected by the Skeleton constructor
+        break;
     }
     R_[i] = R;
     p_[i] = p;
@@ -190,6 +196,8 @@ void SkeletonWorkspace::MarkerJacobianQ(
       case JointType::kFree:
         J.middleCols<3>(v) = R_pre_[j];
         J.middleCols<3>(v + 3).noalias() = -Skew(r) * (R_[j] * Jr_[j]);
+        break;
+      case JointType::kCoupled:  // rejected by the Skeleton constructor
         break;
     }
   }

@@ -83,7 +83,7 @@ void DifferentiateOneVariable(const Model& model, const Data& d, int k, Variable
 void CheckOneDof(const Model& model) {
   for (int i = 0; i < model.num_links(); ++i) {
     const JointType t = model.joint_type(i);
-    if (t == JointType::kSpherical || t == JointType::kFree)
+    if (t == JointType::kSpherical || t == JointType::kFree || t == JointType::kCoupled)
       throw Error("classical torque derivatives: joint '" + model.link(i).joint_name +
                   "' is not a 1-DOF joint");
   }

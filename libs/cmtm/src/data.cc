@@ -40,6 +40,14 @@ Data::Data(const Model& model) {
     if (type == JointType::kSpherical || type == JointType::kFree) mapped_links.push_back(i);
   }
   map_scratch = MatrixX::Zero(std::max(18, nv), 18);
+  coupled_index.assign(n, -1);
+  for (int i = 0; i < n; ++i) {
+    if (model.joint_type(i) != JointType::kCoupled) continue;
+    coupled_index[i] = static_cast<int>(coupled_links.size());
+    coupled_links.push_back(i);
+  }
+  coupled.resize(coupled_links.size());
+  coupled_dtau_dq.assign(coupled_links.size(), Matrix6::Zero());
 
   X_rel.assign(n, Cmtm());
 }

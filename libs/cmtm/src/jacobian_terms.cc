@@ -98,6 +98,15 @@ MOTID_FORCE_INLINE void TermsPass(const Model& model, const Eigen::Ref<const Vec
       internal::Store6(2.0 * t, SY + 12 * iv + 6);
       internal::Store6(t, TU + 12 * iv);
       internal::Store6(u, TU + 12 * iv + 6);
+    } else if (type == JointType::kCoupled) {
+      internal::SetCoupledJointMotion(model, i, q.data(), qd.data(), qdd.data(), data);
+      Vector6 Ve, We;
+      Vector6 Vpe, Wpe;
+      internal::Store6(Vp, Vpe.data());
+      internal::Store6(Wp, Wpe.data());
+      internal::CoupledColumns(model, i, A, Vpe, Wpe, data, &Ve, &We);
+      V = Load6(Ve);
+      W = Load6(We);
     } else {
       internal::JointVelocity(model, i, q.data() + iv, qd.data() + iv, qdd.data() + iv,
                               data->psi.data() + iv, data->psidot.data() + iv);
@@ -160,6 +169,7 @@ MOTID_FORCE_INLINE void TermsPass(const Model& model, const Eigen::Ref<const Vec
     Store6(internal::ActInverseForce(data->pose[i].R.data(), internal::Load(data->pose[i].p.data()),
                                      fj),
            &data->f_joint[i]);
+    if (model.joint_type(i) == JointType::kCoupled) internal::CoupledTorqueTerms(model, i, data);
     for (int c = L.idx_v; c < L.idx_v + L.nv; ++c) {
       const V6 s = internal::Load6(SY + 12 * c), y = internal::Load6(SY + 12 * c + 6);
       const V6 t = internal::Load6(TU + 12 * c), u = internal::Load6(TU + 12 * c + 6);

@@ -4,6 +4,7 @@
 
 #include <cassert>
 
+#include "coupled_pass.h"
 #include "motid/spatial/motion.h"
 #include "torque_columns.h"
 
@@ -225,6 +226,7 @@ void GetTorqueJacobianRows(const Model& model, const Data& d, int j, JacobianVar
   assert(dtau.rows() == Lj.nv && dtau.cols() == 3 * model.nv());
   dtau.setZero();
   for (int r = 0; r < Lj.nv; ++r) TorqueRow(model, d, j, Lj.idx_v + r, dtau.row(r));
+  internal::AddCoupledTorqueTerms(model, d, Lj.idx_v, Lj.nv, dtau);
   if (vars == JacobianVariables::kCoordinates) ApplyCoordinateMaps(model, d, dtau);
 }
 
@@ -292,6 +294,7 @@ void GetTorqueJacobian(const Model& model, Data* d, JacobianVariables vars,
       }
     }
   }
+  internal::AddCoupledTorqueTerms(model, *d, 0, nv, dtau);
   if (vars == JacobianVariables::kCoordinates) ApplyCoordinateMapsByColumns(model, d, dtau);
 }
 
@@ -330,6 +333,12 @@ void GetTorqueJacobianTransposeProduct(const Model& model, Data* d,
           G.tail<6>().dot(d->SY.col(c).head<6>()) + H.dot(d->F.col(2 * nv + c).head<6>());
     }
   }
+  for (std::size_t e = 0; e < d->coupled_links.size(); ++e) {
+    const Link& L = model.link(d->coupled_links[e]);
+    for (int m = 0; m < L.nv; ++m)
+      for (int r = 0; r < L.nv; ++r)
+        out[L.idx_v + m] += g[L.idx_v + r] * d->coupled_dtau_dq[e](r, m);
+  }
   if (vars == JacobianVariables::kCoordinates) {
     // out^T <- out^T blockdiag(Q)
     for (int k = 0; k < n; ++k) {
@@ -354,14 +363,24 @@ MatrixX LinkMotionJacobianBlock(const Model& model, const Data& d, int j, int k)
   const Matrix6 X3 = A * MotionCross(vhat + v_kj);                                    // Eq. 86
   const Matrix6 X4 =
       A * (MotionCross(vdothat) + MotionCross(v_kj - d.v_rel[k]) * MotionCross(vhat));  // Eq. 87
-  const MotionSubspace& K = model.K(k);
   const int n = L.nv;
+  const bool coupled = model.joint_type(k) == JointType::kCoupled;
+  const MotionSubspace K =
+      coupled ? MotionSubspace(d.coupled[d.coupled_index[k]].K.leftCols(n)) : model.K(k);
   J.block(0, 0, 6, n) = A * K;
   J.block(6, 0, 6, n) = X2 * K;
   J.block(6, n, 6, n) = A * K;
   J.block(12, 0, 6, n) = X4 * K;
   J.block(12, n, 6, n) = X3 * K;
   J.block(12, 2 * n, 6, n) = A * K;
+  if (coupled) {
+    // The variations of v_rel = K qd and vdot_rel enter as a joint velocity and acceleration
+    // change would (docs/design/coupled_joint.md): q columns B (velocity) and C, qd columns D.
+    const CoupledJointMotion& m = d.coupled[d.coupled_index[k]];
+    J.block(6, 0, 6, n) += A * m.B.leftCols(n);
+    J.block(12, 0, 6, n) += X3 * m.B.leftCols(n) + A * m.C.leftCols(n);
+    J.block(12, n, 6, n) += A * m.D.leftCols(n);
+  }
   return J;
 }
 

@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cmath>
 
+#include "coupled_pass.h"
 #include "motid/cmtm/data.h"
 #include "motid/model/model.h"
 #include "motid/spatial/inertia.h"
@@ -29,6 +30,9 @@ inline Vector6 ApplyK(const Model& model, int i, const double* x) {
     case JointType::kFree:
       out = Eigen::Map<const Vector6>(x);
       break;
+    case JointType::kCoupled:  // K(q) is in Data (coupled_pass.h)
+      assert(false);
+      break;
   }
   return out;
 }
@@ -49,6 +53,9 @@ inline void ApplyKTranspose(const Model& model, int i, const Vector6& f, double*
       break;
     case JointType::kFree:
       Eigen::Map<Vector6>{out} = f;
+      break;
+    case JointType::kCoupled:  // K(q) is in Data (coupled_pass.h)
+      assert(false);
       break;
   }
 }
@@ -137,11 +144,15 @@ void ForwardPass(const Model& model, const double* q, const double* qd, const do
     } else {
       double* psi = data->psi.data() + iv;
       double* psidot = data->psidot.data() + iv;
-      JointVelocity(model, i, q + iv, qd + iv, qdd + iv, psi, psidot);
-      const Vector6 v_rel = ApplyK(model, i, psi);
-      const Vector6 vdot_rel = ApplyK(model, i, psidot);
-      data->v_rel[i] = v_rel;
-      data->vdot_rel[i] = vdot_rel;
+      if (model.joint_type(i) == JointType::kCoupled) {
+        SetCoupledJointMotion(model, i, q, qd, qdd, data);
+      } else {
+        JointVelocity(model, i, q + iv, qd + iv, qdd + iv, psi, psidot);
+        data->v_rel[i] = ApplyK(model, i, psi);
+        data->vdot_rel[i] = ApplyK(model, i, psidot);
+      }
+      const Vector6 v_rel = data->v_rel[i];
+      const Vector6 vdot_rel = data->vdot_rel[i];
       const Vector6 vp = rel.ActInverse(vp_parent);                          // A^-1 v_p
       v = vp + v_rel;                                                        // Eq. 46
       vdot = rel.ActInverse(ap_parent) + MotionCross(vp, v_rel) + vdot_rel;  // Eq. 48
@@ -158,7 +169,10 @@ void ForwardPass(const Model& model, const double* q, const double* qd, const do
 inline void BackwardForcePass(const Model& model, Data* data) {
   for (int i = model.num_links() - 1; i >= 0; --i) {
     const Vector6& fj = data->f_joint[i];
-    ApplyKTranspose(model, i, fj, data->tau.data() + model.link(i).idx_v);  // Eq. 39
+    if (model.joint_type(i) == JointType::kCoupled)
+      CoupledKTranspose(model, i, *data, fj, data->tau.data() + model.link(i).idx_v);
+    else
+      ApplyKTranspose(model, i, fj, data->tau.data() + model.link(i).idx_v);  // Eq. 39
     const int p = model.parent(i);
     if (p >= 0) data->f_joint[p] += data->pose_rel[i].ActForce(fj);  // Eq. 38
   }

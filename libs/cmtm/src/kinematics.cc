@@ -29,10 +29,14 @@ void ComputeForwardKinematicsByCmtm(const Model& model, const Eigen::Ref<const V
     const Link& L = model.link(i);
     const int iv = L.idx_v;
     internal::RelativePose(model, i, q.data() + iv, &data->pose_rel[i]);
-    ComputeJointVelocity(L.joint, q.data() + iv, qd.data() + iv, qdd.data() + iv,
-                         data->psi.data() + iv, data->psidot.data() + iv);
-    data->v_rel[i] = internal::ApplyK(model, i, data->psi.data() + iv);
-    data->vdot_rel[i] = internal::ApplyK(model, i, data->psidot.data() + iv);
+    if (model.joint_type(i) == JointType::kCoupled) {
+      internal::SetCoupledJointMotion(model, i, q.data(), qd.data(), qdd.data(), data);
+    } else {
+      ComputeJointVelocity(L.joint, q.data() + iv, qd.data() + iv, qdd.data() + iv,
+                           data->psi.data() + iv, data->psidot.data() + iv);
+      data->v_rel[i] = internal::ApplyK(model, i, data->psi.data() + iv);
+      data->vdot_rel[i] = internal::ApplyK(model, i, data->psidot.data() + iv);
+    }
     // X_i^{p(i)} = X(A_i^{p(i)}, K psi, K psidot); X_i = X_{p(i)} X_i^{p(i)} (Eq. 40)
     data->X_rel[i] = Cmtm::FromMotion(data->pose_rel[i], data->v_rel[i], data->vdot_rel[i]);
     data->X[i] = L.parent < 0 ? data->X_rel[i] : data->X[L.parent] * data->X_rel[i];

@@ -171,6 +171,9 @@ void RandomIdentificationState(const Model& model, std::uint64_t seed, VectorX* 
       case JointType::kRevolute:
         (*q)[l.idx_v] = angle(rng);
         break;
+      case JointType::kCoupled:
+        for (int k = 0; k < l.nv; ++k) (*q)[l.idx_v + k] = unit(rng);
+        break;
       case JointType::kPrismatic:
         (*q)[l.idx_v] = unit(rng);
         break;

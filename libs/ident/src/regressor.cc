@@ -190,6 +190,12 @@ const MatrixX& ComputeRegressor(const Model& model, const Eigen::Ref<const Vecto
         case JointType::kFree:
           Y.block<6, 10>(iv, col) = F;
           break;
+        case JointType::kCoupled: {  // tau = K(q)^T f with K(q) from the kinematics pass
+          const int nc = model.link(i).nv;
+          Y.block(iv, col, nc, 10).noalias() =
+              kin.coupled[kin.coupled_index[i]].K.leftCols(nc).transpose() * F;
+          break;
+        }
       }
       const int p = model.parent(i);
       if (p < 0) break;

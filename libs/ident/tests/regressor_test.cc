@@ -31,6 +31,26 @@ TEST(Regressor, TimesParametersEqualsInverseDynamics) {
   }
 }
 
+// Coupled joints (tau = K(q)^T f): Y phi == tau on random trees that contain them.
+TEST(Regressor, CoupledJointsTimesParametersEqualsInverseDynamics) {
+  int with_coupled = 0;
+  for (int seed = 1; seed <= 8; ++seed) {
+    const Model model =
+        MakeRandomTree(6, 300 + seed, {.free_base = seed % 2 == 0, .allow_coupled = true});
+    for (int i = 0; i < model.num_links(); ++i)
+      with_coupled += model.joint_type(i) == JointType::kCoupled;
+    RegressorData rd(model, {});
+    Data d(model);
+    const VectorX phi = StandardParameters(model, {});
+    const testing::State s = testing::RandomState(model, seed);
+    const VectorX tau = ComputeInverseDynamics(model, s.q, s.qd, s.qdd, &d);
+    const VectorX y_phi = ComputeRegressor(model, s.q, s.qd, s.qdd, &rd) * phi;
+    EXPECT_LT((y_phi - tau).lpNorm<Eigen::Infinity>(), 1e-10 * std::max(1.0, tau.norm()))
+        << model.name();
+  }
+  EXPECT_GT(with_coupled, 4);
+}
+
 // Inverse dynamics is linear in the inertias, so column c of Y is the torque of the same tree
 // with phi = e_c (not a physical inertia, but ModelBuilder accepts massless bodies).
 TEST(Regressor, EachColumnIsInverseDynamicsOfAUnitParameterVector) {

@@ -1,5 +1,6 @@
 #include "motid/model/builders.h"
 
+#include <algorithm>
 #include <random>
 #include <string>
 
@@ -36,7 +37,52 @@ SpatialInertia Rod(double mass, double length) {
   return SpatialInertia(mass, Vector3(0, 0, 0.5 * length), Vector3(i, i, 0.01 * i).asDiagonal());
 }
 
+CoupledFunction RandomFunction(std::mt19937_64& rng, int kind) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  switch (kind) {
+    case 0:
+      return LinearFunction(u(rng), 0.3 * u(rng));
+    case 1:
+      return PolynomialFunction({0.05 * u(rng), 0.2 * u(rng), u(rng), 0.2 * u(rng)});
+    case 2:
+    case 3: {
+      std::vector<double> x, y;
+      for (int k = 0; k < 7; ++k) {
+        x.push_back(-4.0 + 8.0 * k / 6.0 + 0.3 * u(rng));
+        y.push_back(0.4 * u(rng));
+      }
+      return kind == 2 ? SimmSpline(x, y) : NaturalCubicSpline(x, y);
+    }
+    case 4:
+      return Multiplied(LinearFunction(u(rng), 0.1 * u(rng)), 1.5 * u(rng));
+    default:
+      return Composed(PolynomialFunction({0.3 * u(rng), u(rng), 0.1 * u(rng)}),
+                      SimmSpline({-4.0, -1.5, 0.2, 2.0, 4.0},
+                                 {-3.0 + 0.2 * u(rng), -1.0, 0.1 * u(rng), 1.2, 3.5}));
+  }
+}
+
 }  // namespace
+
+CoupledJoint RandomCoupledJoint(int num_coordinates, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_int_distribution<int> kind(0, 5), coord(0, num_coordinates - 1);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  CoupledJoint j;
+  j.num_coordinates = num_coordinates;
+  for (int k = 0; k < 6; ++k) {
+    CoupledAxis& a = j.axes[k];
+    a.axis = RandomUnit(rng);
+    // The first coordinates drive the first axes so that each drives at least one; the rest
+    // are random or constant.
+    a.coordinate = k < num_coordinates ? k : (u(rng) < 0.25 ? -1 : coord(rng));
+    a.function =
+        a.coordinate < 0 ? ConstantFunction(0.2 * (u(rng) - 0.5)) : RandomFunction(rng, kind(rng));
+  }
+  std::shuffle(j.axes.begin(), j.axes.begin() + 3, rng);
+  std::shuffle(j.axes.begin() + 3, j.axes.end(), rng);
+  return j;
+}
 
 Model MakeSerialRevoluteChain(int n, std::uint64_t seed) {
   ModelBuilder b("serial" + std::to_string(n));
@@ -91,6 +137,7 @@ Model MakeRandomTree(int num_links, std::uint64_t seed, const RandomTreeOptions&
       if (o.allow_prismatic) kinds.push_back(2);
       if (o.allow_spherical) kinds.push_back(3);
       if (o.allow_fixed) kinds.push_back(0);
+      if (o.allow_coupled) kinds.push_back(4);
       const int kind = kinds[std::uniform_int_distribution<int>(0, kinds.size() - 1)(rng)];
       switch (kind) {
         case 0:
@@ -101,6 +148,9 @@ Model MakeRandomTree(int num_links, std::uint64_t seed, const RandomTreeOptions&
           break;
         case 2:
           joint = PrismaticJoint{RandomUnit(rng)};
+          break;
+        case 4:
+          joint = RandomCoupledJoint(1 + static_cast<int>(rng() % 6), rng());
           break;
         default:
           joint = SphericalJoint{};

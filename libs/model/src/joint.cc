@@ -34,11 +34,14 @@ std::string_view JointTypeName(JointType type) {
       return "spherical";
     case JointType::kFree:
       return "free";
+    case JointType::kCoupled:
+      return "coupled";
   }
   return "unknown";
 }
 
 int JointDof(const Joint& joint) {
+  if (const auto* c = std::get_if<CoupledJoint>(&joint)) return c->num_coordinates;
   constexpr int kDof[] = {0, 1, 1, 3, 6};
   return kDof[joint.index()];
 }
@@ -61,6 +64,12 @@ MotionSubspace JointMotionSubspace(const Joint& joint) {
     case JointType::kFree:
       K.setIdentity();
       break;
+    case JointType::kCoupled: {
+      const double zero[6] = {};
+      const CoupledJoint& c = std::get<CoupledJoint>(joint);
+      K = CoupledJointSubspace(c, zero).leftCols(c.num_coordinates);
+      break;
+    }
   }
   return K;
 }
@@ -77,6 +86,8 @@ Transform JointTransform(const Joint& joint, const double* q) {
       return Transform(ExpSO3(CMap3(q)), Vector3::Zero());
     case JointType::kFree:
       return Transform(ExpSO3(CMap3(q + 3)), CMap3(q));
+    case JointType::kCoupled:
+      return CoupledJointTransform(std::get<CoupledJoint>(joint), q);
   }
   return Transform();
 }
@@ -90,6 +101,12 @@ void ComputeJointVelocity(const Joint& joint, const double* q, const double* qd,
     case JointType::kPrismatic:
       psi[0] = qd[0];
       psidot[0] = qdd[0];
+      return;
+    case JointType::kCoupled:
+      for (int k = 0; k < JointDof(joint); ++k) {
+        psi[k] = qd[k];
+        psidot[k] = qdd[k];
+      }
       return;
     case JointType::kSpherical: {
       Matrix3 Jr, Jdot;
@@ -122,7 +139,8 @@ void ComputeCoordinateMap(const Joint& joint, const double* q, const double* qd,
       return;
     case JointType::kRevolute:
     case JointType::kPrismatic:
-      Q->setIdentity(3, 3);
+    case JointType::kCoupled:
+      Q->setIdentity(3 * n, 3 * n);
       return;
     case JointType::kSpherical: {
       const So3Derivatives d = ComputeSo3Derivatives(CMap3(q), CMap3(qd), CMap3(qdd));

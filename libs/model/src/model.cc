@@ -57,6 +57,10 @@ int ModelBuilder::AddLink(std::string name, int parent, const Joint& joint,
   };
   if (auto* r = std::get_if<RevoluteJoint>(&link.joint)) normalise(r->axis);
   if (auto* p = std::get_if<PrismaticJoint>(&link.joint)) normalise(p->axis);
+  if (auto* c = std::get_if<CoupledJoint>(&link.joint)) {
+    for (CoupledAxis& a : c->axes) normalise(a.axis);
+    ValidateCoupledJoint(*c, where + " (joint '" + link.joint_name + "')");
+  }
   const Matrix3& R = placement.R;
   if (!R.allFinite() || !placement.p.allFinite() ||
       (R.transpose() * R - Matrix3::Identity()).norm() > 1e-6 || R.determinant() < 0.0)

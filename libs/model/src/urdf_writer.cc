@@ -118,6 +118,9 @@ class UrdfWriter {
     for (const Link& l : model_.links()) {
       if (l.name == "world")
         throw Error("link 'world': the name is reserved for the URDF world link");
+      if (std::holds_alternative<CoupledJoint>(l.joint))
+        throw Error("joint '" + l.joint_name +
+                    "': a coupled joint cannot be written to URDF (write the model as .osim)");
       link_names_.Add(l.name);
       joint_names_.Add(l.joint_name);
     }

@@ -92,6 +92,54 @@ Motion<T> Cross(const Motion<T>& x, const Motion<T>& y) {  // [x.] y
   return {x.a.cross(y.l) + x.l.cross(y.a), x.a.cross(y.a)};
 }
 
+// A coupled joint as the chain of its six elementary axes (translations along parent-side axes,
+// then successive rotations), with the chain rule on each axis function: A_J = (RJ, pJ), the
+// body twist psi and its derivative psidot. Independent of the K(q) derivatives of libs/model.
+template <typename T>
+void CoupledChain(const CoupledJoint& joint, const T* q, const T* qd, const T* qdd, M3<T>* RJ,
+                  V3<T>* pJ, Motion<T>* psi, Motion<T>* psidot) {
+  using std::cos;
+  using std::sin;
+  T u[6], ud[6], udd[6];
+  for (int k = 0; k < 6; ++k) {
+    const CoupledAxis& ax = joint.axes[k];
+    T f1, f2;
+    if (ax.coordinate < 0) {
+      ax.function.Evaluate(T(0.0), &u[k], &f1, &f2);
+      ud[k] = udd[k] = T(0.0);
+    } else {
+      const int c = ax.coordinate;
+      ax.function.Evaluate(q[c], &u[k], &f1, &f2);
+      ud[k] = f1 * qd[c];
+      udd[k] = f2 * qd[c] * qd[c] + f1 * qdd[c];
+    }
+  }
+  V3<T> p = V3<T>::Zero(), pd = V3<T>::Zero(), pdd = V3<T>::Zero();
+  for (int k = 3; k < 6; ++k) {
+    const V3<T> a = joint.axes[k].axis.cast<T>();
+    p += u[k] * a;
+    pd += ud[k] * a;
+    pdd += udd[k] * a;
+  }
+  M3<T> R = M3<T>::Identity();
+  V3<T> w = V3<T>::Zero(), al = V3<T>::Zero();
+  for (int k = 0; k < 3; ++k) {
+    const V3<T> a = joint.axes[k].axis.cast<T>();
+    const T s = sin(u[k]), c = cos(u[k]);
+    const M3<T> Rk = c * M3<T>::Identity() + s * SkewT(a) + (T(1) - c) * a * a.transpose();
+    const V3<T> w_in = Rk.transpose() * w;
+    al = Rk.transpose() * al + w_in.cross(a * ud[k]) + a * udd[k];
+    w = w_in + a * ud[k];
+    R = R * Rk;
+  }
+  *RJ = R;
+  *pJ = p;
+  psi->l = R.transpose() * pd;
+  psi->a = w;
+  psidot->l = R.transpose() * pdd - w.cross(psi->l);
+  psidot->a = al;
+}
+
 }  // namespace rnea_internal
 
 /// Joint torques for scalar type T (double or ceres::Jet), same conventions as
@@ -156,6 +204,10 @@ Eigen::Matrix<T, Eigen::Dynamic, 1> InverseDynamicsT(
         }
         break;
       }
+      case JointType::kCoupled:
+        CoupledChain(std::get<CoupledJoint>(L.joint), q.data() + iv, qd.data() + iv,
+                     qdd.data() + iv, &RJ, &pJ, &psi, &psidot);
+        break;
     }
     const M3<T> R0 = L.placement.R.cast<T>();
     R[i] = R0 * RJ;
@@ -200,6 +252,19 @@ Eigen::Matrix<T, Eigen::Dynamic, 1> InverseDynamicsT(
         tau.template segment<3>(iv) = f[i].l;
         tau.template segment<3>(iv + 3) = f[i].a;
         break;
+      case JointType::kCoupled: {  // tau_r = K_r^T f, K_r the joint twist for qd = e_r
+        const CoupledJoint& cj = std::get<CoupledJoint>(L.joint);
+        for (int r = 0; r < L.nv; ++r) {
+          Eigen::Matrix<T, 6, 1> e = Eigen::Matrix<T, 6, 1>::Zero();
+          e[r] = T(1.0);
+          M3<T> RJ;
+          V3<T> pJ;
+          Motion<T> Kr, unused;
+          CoupledChain(cj, q.data() + iv, e.data(), e.data(), &RJ, &pJ, &Kr, &unused);
+          tau[iv + r] = Kr.l.dot(f[i].l) + Kr.a.dot(f[i].a);
+        }
+        break;
+      }
     }
     const int p = L.parent;
     if (p >= 0) {  // A^-T f: [R f; R n + P x R f]

@@ -67,6 +67,15 @@ class Data {
   std::vector<int> mapped_links;  ///< links whose joint map is not the identity (spherical, free)
   MatrixX map_scratch;            ///< the columns of one mapped joint, max(18, nv) x 18 (scratch)
 
+  // ---- coupled joints (CoupledJoint, docs/design/coupled_joint.md) ----
+  std::vector<int> coupled_index;  ///< per link: its entry in `coupled`, -1 for other joints
+  std::vector<int> coupled_links;  ///< the links with a coupled joint
+  /// K(q), v_rel, vdot_rel and their derivatives at the state of the last pass, link frame.
+  std::vector<CoupledJointMotion> coupled;
+  /// n x n (top-left): entry (r, m) = f_joint^T dK_r/dq_m, the part of dtau_r/dq_m from the
+  /// variation of K(q) itself (kDynamics terms).
+  std::vector<Matrix6> coupled_dtau_dq;
+
   // ---- CMTM chain product (ComputeForwardKinematicsByCmtm) ----
   std::vector<Cmtm> X;      ///< X_i (Eq. 40)
   std::vector<Cmtm> X_rel;  ///< X_i^{p(i)}

@@ -22,8 +22,14 @@ struct RandomTreeOptions {
   bool allow_spherical = true;
   bool allow_prismatic = true;
   bool allow_fixed = false;
+  bool allow_coupled = false;       ///< coupled joints (RandomCoupledJoint) among the choices
   double branch_probability = 0.3;  ///< chance that a link attaches to a random earlier link
 };
+
+/// A coupled joint (OpenSim CustomJoint) with `num_coordinates` coordinates (1 .. 6): random axes,
+/// every function type (linear, polynomial, both splines, scaled, composed, constants) drawn
+/// from `seed`; smooth on |q| < 4 (spline knots span [-4, 4]).
+CoupledJoint RandomCoupledJoint(int num_coordinates, std::uint64_t seed);
 
 /// A random tree of `num_links` links with mixed joint types, reproducible from `seed`.
 Model MakeRandomTree(int num_links, std::uint64_t seed, const RandomTreeOptions& options = {});

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include "motid/model/coupled_joint.h"
 #include "motid/spatial/transform.h"
 #include "motid/spatial/types.h"
 
@@ -27,18 +28,31 @@ struct SphericalJoint {};
 /// K = E6, so psi = [R^T tdot; J_r(r) rdot] is the body twist of the joint.
 struct FreeJoint {};
 
-/// The closed set of joint types (STYLE: one visit per joint per pass).
-using Joint = std::variant<FixedJoint, RevoluteJoint, PrismaticJoint, SphericalJoint, FreeJoint>;
+// CoupledJoint (OpenSim's CustomJoint, motid/model/coupled_joint.h): K(q) depends on q; its
+// coordinates are their own tangent variables (theta = q, psi = qd, psidot = qdd, Q = E), and the
+// algorithms take K(q) and its derivatives from Data (docs/design/coupled_joint.md).
 
-enum class JointType { kFixed = 0, kRevolute = 1, kPrismatic = 2, kSpherical = 3, kFree = 4 };
+/// The closed set of joint types (STYLE: one visit per joint per pass).
+using Joint = std::variant<FixedJoint, RevoluteJoint, PrismaticJoint, SphericalJoint, FreeJoint,
+                           CoupledJoint>;
+
+enum class JointType {
+  kFixed = 0,
+  kRevolute = 1,
+  kPrismatic = 2,
+  kSpherical = 3,
+  kFree = 4,
+  kCoupled = 5
+};
 
 inline JointType TypeOf(const Joint& j) { return static_cast<JointType>(j.index()); }
 std::string_view JointTypeName(JointType type);
 
-/// Number of coordinates (== number of velocity variables) of a joint: 0, 1, 1, 3 or 6.
+/// Number of coordinates (== number of velocity variables) of a joint: 0, 1, 1, 3, 6 or, for a
+/// coupled joint, its num_coordinates.
 int JointDof(const Joint& joint);
 
-/// K of Eq. 35: 6 x n_j, constant in the joint (child) frame.
+/// K of Eq. 35: 6 x n_j, constant in the joint (child) frame (for a coupled joint: K(0)).
 using MotionSubspace = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6>;
 MotionSubspace JointMotionSubspace(const Joint& joint);
 
