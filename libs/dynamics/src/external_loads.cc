@@ -86,6 +86,7 @@ ExternalLoads::ExternalLoads(const ExternalLoadsSpec& spec, const TimeTable& dat
     if (b.link < 0) throw Error(context + ": a load cannot be applied to the ground");
     b.force_frame = frame(f.force_expressed_in, context);
     b.point_frame = frame(f.point_expressed_in, context);
+    if (b.force_frame >= 0 || b.point_frame >= 0 || f.point_identifier.empty()) needs_poses_ = true;
     auto add = [&](const std::string& id) {
       const std::array<int, 3> cols = FindIdentifierColumns(data, id, context + " in " + data_name);
       const int first = static_cast<int>(columns.size());

@@ -112,7 +112,7 @@ TrialDynamicsResult ComputeTrialDynamics(const Model& model, const ModelCoordina
     spline.Evaluate(t, 1, qd);
     spline.Evaluate(t, 2, qdd);
     if (loads && loads->num_wrenches() > 0) {
-      ComputeForwardKinematics(model, q, zero, zero, &d);  // poses of the bodies loads refer to
+      if (loads->needs_poses()) ComputeForwardKinematics(model, q, zero, zero, &d);
       loads->Evaluate(t, d, &wrenches);
     } else {
       wrenches.clear();

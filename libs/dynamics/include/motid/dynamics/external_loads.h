@@ -55,6 +55,8 @@ class ExternalLoads {
 
   int num_wrenches() const { return static_cast<int>(forces_.size()); }
   double first_time() const { return first_time_; }
+  /// Whether a force or point is expressed in a body, so that Evaluate() reads world poses.
+  bool needs_poses() const { return needs_poses_; }
   double last_time() const { return last_time_; }
 
   /// The wrenches at time `t` (clamped to the data's range), in the world frame. `data` must
@@ -72,6 +74,7 @@ class ExternalLoads {
   std::vector<Bound> forces_;
   NaturalSpline spline_;
   double first_time_ = 0.0, last_time_ = 0.0;
+  bool needs_poses_ = false;
 };
 
 /// The three columns of `table` whose labels start with `identifier`, or an error naming
