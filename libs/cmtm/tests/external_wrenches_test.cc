@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "motid/cmtm/inverse_dynamics.h"
+#include "motid/cmtm/jacobians.h"
 #include "motid/cmtm/kinematics.h"
 #include "motid/model/builders.h"
 #include "motid/testing/malloc_counter.h"
@@ -120,6 +121,65 @@ TEST(ExternalWrenches, DoesNotAllocate) {
   testing::MallocCounter counter;
   ComputeInverseDynamics(model, s.q, s.qd, s.qdd, wrenches, &d);
   EXPECT_EQ(counter.count(), 0);
+}
+
+}  // namespace
+}  // namespace motid
+
+namespace motid {
+namespace {
+
+// The q block of the torque Jacobian with external wrenches against central differences of
+// inverse dynamics with them: world-fixed loads stay, link-fixed ones move with their links.
+void CheckJacobianWithWrenches(JacobianVariables vars, bool with_mapped_joints) {
+  std::vector<Model> models;
+  if (with_mapped_joints) {
+    models = testing::MixedTestModels();
+  } else {
+    for (int seed = 1; seed <= 6; ++seed)
+      models.push_back(MakeRandomTree(8, 200 + seed,
+                                      {.free_base = false,
+                                       .allow_spherical = false,
+                                       .allow_fixed = true,
+                                       .allow_coupled = true}));
+  }
+  for (int seed = 1; seed <= 4 && with_mapped_joints; ++seed)
+    models.push_back(MakeRandomTree(
+        8, 300 + seed, {.free_base = seed % 2 == 0, .allow_fixed = true, .allow_coupled = true}));
+  for (const Model& model : models) {
+    const testing::State s = testing::RandomState(model, 21);
+    std::vector<ExternalWrench> wrenches = RandomWrenches(model, 17);
+    wrenches[2].in_link_frame = true;
+    wrenches[3].in_link_frame = true;
+    Data d(model);
+    const int nv = model.nv();
+    ComputeJacobianTerms(model, s.q, s.qd, s.qdd, JacobianTermsKind::kDynamics, &d);
+    MatrixX J(nv, 3 * nv);
+    GetTorqueJacobian(model, &d, vars, J);
+    MatrixX Jq = J.leftCols(nv);
+    AddExternalWrenchTorqueJacobian(model, d, wrenches, vars, Jq);
+    const double h = 1e-6;
+    MatrixX fd(nv, nv);
+    for (int c = 0; c < nv; ++c) {
+      VectorX qp = s.q, qm = s.q;
+      qp[c] += h;
+      qm[c] -= h;
+      const VectorX tp = ComputeInverseDynamics(model, qp, s.qd, s.qdd, wrenches, &d);
+      const VectorX tm = ComputeInverseDynamics(model, qm, s.qd, s.qdd, wrenches, &d);
+      fd.col(c) = (tp - tm) / (2 * h);
+    }
+    EXPECT_LT((Jq - fd).cwiseAbs().maxCoeff(), 1e-5 * (1.0 + fd.cwiseAbs().maxCoeff()))
+        << "model with " << model.num_links() << " links:\n"
+        << (Jq - fd).cwiseAbs().colwise().maxCoeff();
+  }
+}
+
+TEST(ExternalWrenches, TorqueJacobianMatchesCentralDifferences) {
+  CheckJacobianWithWrenches(JacobianVariables::kCoordinates, true);
+}
+
+TEST(ExternalWrenches, TangentEqualsCoordinatesForOneDofAndCoupledJoints) {
+  CheckJacobianWithWrenches(JacobianVariables::kTangent, false);
 }
 
 }  // namespace

@@ -118,6 +118,15 @@ void ExternalLoads::Evaluate(double t, const Data& data, std::vector<ExternalWre
   for (const Bound& b : forces_) {
     ExternalWrench w;
     w.link = b.link;
+    // Force and point both given in the loaded body: a load that moves with it.
+    if (b.force_frame == b.link && (b.point_frame == b.link || !b.has_point)) {
+      w.in_link_frame = true;
+      if (b.has_force) w.force = values.segment<3>(b.force_col);
+      if (b.has_point) w.point = values.segment<3>(b.point_col);
+      if (b.has_torque) w.moment = values.segment<3>(b.torque_col);
+      out->push_back(w);
+      continue;
+    }
     const Matrix3 R = b.force_frame < 0 ? Matrix3::Identity() : data.pose[b.force_frame].R;
     if (b.has_force) w.force = R * values.segment<3>(b.force_col);
     if (b.has_point) {

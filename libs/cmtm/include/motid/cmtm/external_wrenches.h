@@ -7,18 +7,22 @@
 #include <Eigen/Core>
 
 #include "motid/cmtm/data.h"
+#include "motid/cmtm/jacobians.h"
 #include "motid/model/model.h"
 #include "motid/spatial/types.h"
 
 namespace motid {
 
-/// A load applied to `link` by its environment, given in the world frame: the force [N] acts at
-/// the world point `point` [m]; `moment` [N m] is a pure couple added to it.
+/// A load applied to `link` by its environment: the force [N] acts at `point` [m]; `moment`
+/// [N m] is a pure couple added to it. With in_link_frame false all three are in the world frame
+/// and stay fixed there when the body moves (a force plate's reaction at its centre of pressure);
+/// with it true they are in the link's frame and move with it (a load carried by the body).
 struct ExternalWrench {
   int link = -1;
   Vector3 force = Vector3::Zero();
   Vector3 point = Vector3::Zero();
   Vector3 moment = Vector3::Zero();
+  bool in_link_frame = false;
 };
 
 /// Joint torques tau (nv) for q, qd, qdd with the external wrenches applied: the torques that,
@@ -31,5 +35,16 @@ const VectorX& ComputeInverseDynamics(const Model& model, const Eigen::Ref<const
                                       const Eigen::Ref<const VectorX>& qd,
                                       const Eigen::Ref<const VectorX>& qdd,
                                       std::span<const ExternalWrench> wrenches, Data* data);
+
+/// Adds to `dtau_dq` (nv x nv: the q block of GetTorqueJacobian(), whose terms leave external
+/// loads out) the derivative of the wrenches' share of the torques, -sum J(q)^T w, with respect
+/// to the coordinates q (kCoordinates) or the tangent variations theta (kTangent), so that the
+/// sum is the exact q block of the Jacobian of ComputeInverseDynamics() with these wrenches
+/// (their share does not depend on qd or qdd). `data` must hold ComputeJacobianTerms() at the
+/// same q. O(nv depth); allocates an nv x nv scratch only in coordinates with spherical or free
+/// joints.
+void AddExternalWrenchTorqueJacobian(const Model& model, const Data& data,
+                                     std::span<const ExternalWrench> wrenches,
+                                     JacobianVariables vars, Eigen::Ref<MatrixX> dtau_dq);
 
 }  // namespace motid

@@ -59,9 +59,10 @@ class ExternalLoads {
   bool needs_poses() const { return needs_poses_; }
   double last_time() const { return last_time_; }
 
-  /// The wrenches at time `t` (clamped to the data's range), in the world frame. `data` must
-  /// hold the world poses of `model` at that time (forward kinematics or inverse dynamics with
-  /// wrenches), used where a force or point is expressed in a body.
+  /// The wrenches at time `t` (clamped to the data's range). A force whose force and point are
+  /// both expressed in the body it is applied to stays in that link's frame (it moves with it);
+  /// the others are world-fixed, taken to the world with the poses in `data` (forward
+  /// kinematics at that time) where a force or point is expressed in a body.
   void Evaluate(double t, const Data& data, std::vector<ExternalWrench>* out) const;
 
  private:
