@@ -8,7 +8,7 @@ find_path(MOTID_TINYXML_INCLUDE_DIR tinyxml.h REQUIRED)
 find_library(MOTID_TINYXML_LIBRARY tinyxml REQUIRED)
 
 motid_add_library(model
-  SOURCES src/builders.cc src/coupled_joint.cc src/joint.cc src/model.cc src/mass_properties.cc src/mesh.cc src/osim.cc src/urdf.cc
+  SOURCES src/builders.cc src/coupled_joint.cc src/joint.cc src/model.cc src/mass_properties.cc src/mesh.cc src/model_file.cc src/osim.cc src/osim_writer.cc src/urdf.cc
           src/urdf_writer.cc
   PUBLIC_DEPS motid::spatial
   PRIVATE_DEPS urdfdom::urdfdom_model urdfdom_headers::urdfdom_headers
@@ -31,6 +31,7 @@ if(MOTID_BUILD_TESTS)
   motid_add_test(model_osim_test
     SOURCES tests/osim_test.cc
     DEPS motid::model motid::cmtm motid::test_support)
+  target_compile_definitions(model_osim_test PRIVATE MOTID_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../data")
 
   # The bundled skeleton against an OpenSim forward kinematics of the .osim (read with TinyXML).
   motid_add_test(gait2354_model_test

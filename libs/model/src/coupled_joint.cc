@@ -52,6 +52,8 @@ CoupledFunction CubicPieces(const std::vector<double>& x, const std::vector<doub
   }
   p.origins.push_back(x[n - 1]);
   p.coefficients.insert(p.coefficients.end(), {y[n - 1], b[n - 1], 0.0, 0.0});
+  p.knots_x = x;
+  p.knots_y = y;
   CoupledFunction f;
   f.stages.push_back(std::move(p));
   return f;
@@ -89,7 +91,9 @@ CoupledFunction SimmSpline(const std::vector<double>& x, const std::vector<doubl
   std::vector<double> b(n, 0.0), c(n, 0.0), d(n, 0.0);
   if (n == 2) {
     b[0] = b[1] = (y[1] - y[0]) / (x[1] - x[0]);
-    return CubicPieces(x, y, b, c, d);
+    CoupledFunction f = CubicPieces(x, y, b, c, d);
+    f.stages[0].origin = PiecewisePolynomial::Origin::kSimmSpline;
+    return f;
   }
   // Forsythe, Malcolm and Moler, "Computer Methods for Mathematical Computations" (1977): the
   // tridiagonal system for the second derivatives (b diagonal, d off-diagonal, c right-hand
@@ -126,7 +130,9 @@ CoupledFunction SimmSpline(const std::vector<double>& x, const std::vector<doubl
     c[i] *= 3.0;
   }
   c[m] *= 3.0;
-  return CubicPieces(x, y, b, c, d);
+  CoupledFunction f = CubicPieces(x, y, b, c, d);
+  f.stages[0].origin = PiecewisePolynomial::Origin::kSimmSpline;
+  return f;
 }
 
 CoupledFunction NaturalCubicSpline(const std::vector<double>& x, const std::vector<double>& y) {
@@ -153,7 +159,9 @@ CoupledFunction NaturalCubicSpline(const std::vector<double>& x, const std::vect
   }
   b[n - 1] = b[n - 2] + 2.0 * c[n - 2] * h[n - 2] + 3.0 * d[n - 2] * h[n - 2] * h[n - 2];
   c[n - 1] = d[n - 1] = 0.0;
-  return CubicPieces(x, y, b, c, d);
+  CoupledFunction f = CubicPieces(x, y, b, c, d);
+  f.stages[0].origin = PiecewisePolynomial::Origin::kNaturalCubicSpline;
+  return f;
 }
 
 CoupledFunction Multiplied(const CoupledFunction& f, double scale) {

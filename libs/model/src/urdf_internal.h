@@ -1,4 +1,4 @@
-// Details shared by the URDF reader and writer.
+// Details shared by the URDF reader and writer (and the .osim writer).
 #pragma once
 
 #include <charconv>
@@ -19,5 +19,9 @@ inline std::string FormatDouble(double x) {
   const std::to_chars_result r = std::to_chars(buffer, buffer + sizeof(buffer), x);
   return std::string(buffer, r.ptr);
 }
+
+/// Writes `content` to `path` atomically (a temporary file renamed over it); motid::Error on
+/// failure. Shared by the URDF and .osim writers.
+void WriteModelFile(const std::string& path, const std::string& content);
 
 }  // namespace motid::internal

@@ -344,6 +344,10 @@ fs::path OutputDirectory(const std::string& path) {
 
 }  // namespace
 
+void internal::WriteModelFile(const std::string& path, const std::string& content) {
+  WriteFileAtomically(path, content);
+}
+
 std::string UrdfString(const Model& model) { return UrdfWriter(model, nullptr, {}).Write(); }
 
 std::string UrdfString(const UrdfModel& model) {

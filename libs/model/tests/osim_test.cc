@@ -14,10 +14,16 @@
 #include <optional>
 #include <sstream>
 
+#include <unistd.h>
+
+#include "motid/cmtm/inverse_dynamics.h"
 #include "motid/cmtm/kinematics.h"
+#include "motid/model/builders.h"
 #include "motid/model/error.h"
+#include "motid/model/model_file.h"
 #include "motid/model/osim.h"
 #include "motid/spatial/so3.h"
+#include "motid/testing/random_state.h"
 
 namespace motid {
 namespace {
@@ -332,6 +338,108 @@ TEST(Osim, ErrorsNameFileLineAndElement) {
 <socket_child_frame>/bodyset/nobody</socket_child_frame><coordinates>)" +
                        Coordinate("a") + "</coordinates></PinJoint>"),
               "frame '/bodyset/nobody' is neither a body nor one of its frames");
+}
+
+// Written as OpenSim 4 and read back: same coordinates (names, defaults, flags), same marker
+// positions and the same inverse dynamics at random states.
+void ExpectSameModel(const OsimModel& a, const OsimModel& b, const std::string& what) {
+  ASSERT_EQ(a.model.nv(), b.model.nv()) << what;
+  ASSERT_EQ(a.model.num_links(), b.model.num_links()) << what;
+  ASSERT_EQ(a.coordinates.size(), b.coordinates.size()) << what;
+  for (std::size_t c = 0; c < a.coordinates.size(); ++c) {
+    EXPECT_EQ(a.coordinates[c].name, b.coordinates[c].name) << what;
+    EXPECT_EQ(a.coordinates[c].default_value, b.coordinates[c].default_value) << what;
+    EXPECT_EQ(a.coordinates[c].range_min, b.coordinates[c].range_min) << what;
+    EXPECT_EQ(a.coordinates[c].locked, b.coordinates[c].locked) << what;
+    EXPECT_EQ(a.coordinates[c].clamped, b.coordinates[c].clamped) << what;
+  }
+  for (int i = 0; i < a.model.num_links(); ++i)
+    EXPECT_EQ(a.model.joint_type(i), b.model.joint_type(i)) << what << " link " << i;
+  ASSERT_EQ(a.markers.size(), b.markers.size()) << what;
+  Data da(a.model), db(b.model);
+  for (int seed = 1; seed <= 3; ++seed) {
+    const testing::State s = testing::RandomState(a.model, seed);
+    const VectorX ta = ComputeInverseDynamics(a.model, s.q, s.qd, s.qdd, &da);
+    const VectorX tb = ComputeInverseDynamics(b.model, s.q, s.qd, s.qdd, &db);
+    EXPECT_LE((ta - tb).lpNorm<Eigen::Infinity>(), 1e-9 * std::max(1.0, ta.norm())) << what;
+    ComputeForwardKinematics(a.model, s.q, &da);
+    ComputeForwardKinematics(b.model, s.q, &db);
+    for (std::size_t k = 0; k < a.markers.size(); ++k) {
+      const OsimMarker &ma = a.markers[k], &mb = b.markers[k];
+      EXPECT_EQ(ma.name, mb.name);
+      const Transform& Aa = da.pose[a.model.FindLink(ma.link)];
+      const Transform& Ab = db.pose[b.model.FindLink(mb.link)];
+      EXPECT_LT((Aa.R * ma.location + Aa.p - Ab.R * mb.location - Ab.p).norm(), 1e-12) << what;
+    }
+  }
+}
+
+TEST(Osim, WriterRoundTripKeepsKinematicsAndDynamics) {
+  std::vector<std::pair<std::string, OsimModel>> models;
+  for (const char* type : {"PinJoint", "SliderJoint", "WeldJoint", "UniversalJoint"}) {
+    const int n = std::string(type) == "PinJoint" || std::string(type) == "SliderJoint" ? 1
+                  : std::string(type) == "WeldJoint"                                    ? 0
+                                                                                        : 2;
+    std::string coords;
+    for (int k = 0; k < n; ++k) {
+      std::string name = "q";
+      name += std::to_string(k);
+      coords += Coordinate(name, "<range>-0.5 2</range><locked>true</locked>");
+    }
+    std::ostringstream joint;
+    joint << '<' << type << " name=\"j\">" << Frames() << "<coordinates>" << coords
+          << "</coordinates></" << type << '>';
+    models.emplace_back(type, ParseOsim(Document(joint.str()), "t.osim"));
+  }
+  if (const std::optional<fs::path> p =
+          SharedFile(std::string(kSubject01) + "reference/subject01_simbody.osim"))
+    models.emplace_back("subject01", ReadOsim(*p));
+  if (const std::optional<fs::path> p = SharedFile("data/mocap/opensim-core-id-tests/arm26.osim"))
+    models.emplace_back("arm26", ReadOsim(*p));
+  for (const auto& [name, m] : models) {
+    const std::string text = OsimString(m);
+    const OsimModel back = ParseOsim(text, name + ".osim");
+    EXPECT_EQ(back.version, 40000);
+    ExpectSameModel(m, back, name);
+  }
+}
+
+TEST(Osim, WriterRefusesWhatOpenSimCannotHold) {
+  ModelBuilder b("ball");
+  b.AddLink("a", -1, SphericalJoint{}, Transform(), SpatialInertia());
+  OsimModel m;
+  m.model = b.Finalize();
+  try {
+    OsimString(m);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("joint 'a_joint'"), std::string::npos) << e.what();
+  }
+}
+
+TEST(LoadModel, DispatchesOnTheExtensionCaseInsensitively) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("motid_load_model_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const OsimModel m = ParseOsim(Document("<PinJoint name=\"j\">" + Frames() + "<coordinates>" +
+                                         Coordinate("knee") + "</coordinates></PinJoint>"),
+                                "t.osim");
+  WriteOsim(m, dir / "Model.OSIM");
+  const LoadedModel l = LoadModel(dir / "Model.OSIM");
+  EXPECT_EQ(l.format, "osim");
+  ASSERT_EQ(l.coordinates.size(), 1u);
+  EXPECT_EQ(l.coordinates[0].name, "knee");
+  EXPECT_EQ(l.markers.size(), 1u);
+  const LoadedModel u = LoadModel(fs::path(MOTID_DATA_DIR) / "models" / "gait2354.urdf");
+  EXPECT_EQ(u.format, "urdf");
+  EXPECT_EQ(static_cast<int>(u.coordinates.size()), u.model.nv());
+  try {
+    LoadModel(dir / "model.xyz");
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown model format '.xyz'"), std::string::npos);
+  }
+  fs::remove_all(dir);
 }
 
 }  // namespace

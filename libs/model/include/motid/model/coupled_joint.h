@@ -31,6 +31,10 @@ struct PiecewisePolynomial {
   std::vector<double> origins;       ///< m + 1 expansion points x_k
   std::vector<double> coefficients;  ///< (m + 1) x (degree + 1), row k = c_0 .. c_degree of piece k
   int degree = 0;
+  /// How it was defined, so that a writer can give the same definition back.
+  enum class Origin { kPolynomial, kSimmSpline, kNaturalCubicSpline };
+  Origin origin = Origin::kPolynomial;
+  std::vector<double> knots_x, knots_y;  ///< the spline's points (splines only)
 
   int num_pieces() const { return static_cast<int>(origins.size()); }
   /// The piece holding x (comparisons only, so it works for any scalar with operator<).

@@ -50,6 +50,16 @@ OsimModel ReadOsim(const std::filesystem::path& path);
 /// The same from a document in memory; `display_name` stands for the file in messages.
 OsimModel ParseOsim(const std::string& xml, const std::string& display_name);
 
+/// The model as an OpenSim 4 document (Version 40000): bodies with their link frames as body
+/// frames, one joint per link (CustomJoint for revolute, prismatic and coupled joints, WeldJoint
+/// for fixed ones) keeping the coordinate names, defaults, ranges and flags, and the marker set.
+/// Throws motid::Error for joints OpenSim cannot hold with the same coordinates (spherical and
+/// free joints use rotation vectors) and for coupler-composed functions.
+/// `coordinates` may be empty (names from the joints, as LoadModel gives for URDF).
+std::string OsimString(const OsimModel& model);
+/// OsimString written atomically to `path`.
+void WriteOsim(const OsimModel& model, const std::filesystem::path& path);
+
 /// The coordinates' default values as a q vector.
 VectorX DefaultCoordinates(const OsimModel& model);
 

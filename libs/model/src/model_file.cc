@@ -1,0 +1,59 @@
+#include "motid/model/model_file.h"
+
+#include <algorithm>
+#include <cctype>
+
+#include "motid/model/error.h"
+
+namespace motid {
+
+namespace {
+
+std::vector<OsimCoordinate> UrdfCoordinates(const Model& model) {
+  std::vector<OsimCoordinate> out;
+  for (const Link& l : model.links()) {
+    static const char* kSpherical[] = {"_x", "_y", "_z"};
+    static const char* kFree[] = {"_tx", "_ty", "_tz", "_rx", "_ry", "_rz"};
+    for (int k = 0; k < l.nv; ++k) {
+      OsimCoordinate c;
+      c.index = l.idx_v + k;
+      c.name = l.joint_name;
+      if (l.nv == 3) c.name += kSpherical[k];
+      if (l.nv == 6) c.name += kFree[k];
+      if (l.nv == 1) {
+        c.range_min = l.limits.lower;
+        c.range_max = l.limits.upper;
+      }
+      out.push_back(c);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+LoadedModel LoadModel(const std::filesystem::path& path, const ModelLoadOptions& options) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  LoadedModel out;
+  if (ext == ".urdf") {
+    out.model = ReadUrdf(path.string(), options.urdf);
+    out.coordinates = UrdfCoordinates(out.model);
+    out.format = "urdf";
+    return out;
+  }
+  if (ext == ".osim") {
+    OsimModel m = ReadOsim(path);
+    out.model = std::move(m.model);
+    out.coordinates = std::move(m.coordinates);
+    out.markers = std::move(m.markers);
+    out.ignored = std::move(m.ignored);
+    out.format = "osim";
+    return out;
+  }
+  throw Error(path.string() + ": unknown model format '" + path.extension().string() +
+              "' (expected .urdf or .osim)");
+}
+
+}  // namespace motid
