@@ -631,6 +631,31 @@ OsimModel ReadOsim(const std::filesystem::path& path) {
   return ParseOsim(ss.str(), path.string());
 }
 
+std::vector<bool> AngularCoordinates(const Model& model) {
+  std::vector<bool> angular(model.nv(), false);
+  for (const Link& l : model.links()) {
+    switch (TypeOf(l.joint)) {
+      case JointType::kFixed:
+      case JointType::kPrismatic:
+        break;
+      case JointType::kRevolute:
+      case JointType::kSpherical:
+        for (int k = 0; k < l.nv; ++k) angular[l.idx_v + k] = true;
+        break;
+      case JointType::kFree:
+        for (int k = 3; k < 6; ++k) angular[l.idx_v + k] = true;
+        break;
+      case JointType::kCoupled: {
+        const CoupledJoint& c = std::get<CoupledJoint>(l.joint);
+        for (int k = 0; k < 3; ++k)
+          if (c.axes[k].coordinate >= 0) angular[l.idx_v + c.axes[k].coordinate] = true;
+        break;
+      }
+    }
+  }
+  return angular;
+}
+
 VectorX DefaultCoordinates(const OsimModel& model) {
   VectorX q = VectorX::Zero(model.model.nv());
   for (const OsimCoordinate& c : model.coordinates) q[c.index] = c.default_value;

@@ -60,6 +60,11 @@ std::string OsimString(const OsimModel& model);
 /// OsimString written atomically to `path`.
 void WriteOsim(const OsimModel& model, const std::filesystem::path& path);
 
+/// Per coordinate of `model`, true if it is an angle (drives a rotation: revolute joints, the
+/// rotation vectors of spherical and free joints, the rotation axes of coupled joints), false for
+/// lengths. OpenSim writes the angles in degrees when a .mot says inDegrees=yes.
+std::vector<bool> AngularCoordinates(const Model& model);
+
 /// The coordinates' default values as a q vector.
 VectorX DefaultCoordinates(const OsimModel& model);
 
