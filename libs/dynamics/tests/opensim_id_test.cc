@@ -9,11 +9,10 @@
 #include <iostream>
 #include <optional>
 
-#include "motid/dynamics/external_loads.h"
 #include "motid/dynamics/inverse_dynamics_setup.h"
+#include "motid/dynamics/run_dynamics.h"
 #include "motid/dynamics/trial_dynamics.h"
 #include "motid/io/opensim_table.h"
-#include "motid/model/osim.h"
 
 namespace motid {
 namespace {
@@ -35,27 +34,10 @@ std::optional<std::filesystem::path> IdTestFile(const std::string& name) {
 // Runs a setup and returns the worst absolute difference to the standard over shared times.
 double WorstDifference(const std::filesystem::path& setup_path,
                        const std::filesystem::path& std_path, double tolerance) {
-  const InverseDynamicsSetup setup = ReadInverseDynamicsSetup(setup_path);
-  const OsimModel osim = ReadOsim(setup.model_file);
-  ModelCoordinates names;
-  for (const OsimCoordinate& c : osim.coordinates) names.names.push_back(c.name);
-  names.default_q = DefaultCoordinates(osim);
-  TimeTable coords = ReadOpenSimTable(setup.coordinates_file);
-  if (coords.Metadata("inDegrees").empty() && setup.coordinates_in_degrees)
-    coords.in_degrees = *setup.coordinates_in_degrees;
-  std::optional<ExternalLoads> loads;
-  if (!setup.external_loads_file.empty()) {
-    const ExternalLoadsSpec spec = ReadExternalLoads(setup.external_loads_file);
-    loads.emplace(spec, ReadOpenSimTable(spec.data_file), osim.model, spec.data_file.string());
-  }
-  TrialDynamicsOptions options;
-  options.cutoff_hz = setup.cutoff_hz;
-  if (setup.time_range) {
-    options.start_time = setup.time_range->first;
-    options.end_time = setup.time_range->second;
-  }
-  const TrialDynamicsResult r =
-      ComputeTrialDynamics(osim.model, names, coords, loads ? &*loads : nullptr, options);
+  const DynamicsReport report = RunDynamics(RequestFromSetup(ReadInverseDynamicsSetup(setup_path)));
+  const TrialDynamicsResult& r = report.result;
+  EXPECT_EQ(report.model_format, "osim");
+  EXPECT_TRUE(r.missing_coordinates.empty());
   const std::vector<std::string> labels = r.ForceLabels();
   const TimeTable standard = ReadOpenSimTable(std_path);
   double worst = 0.0;

@@ -33,7 +33,8 @@ Motion RandomMotion(int nv) {
 
 ModelCoordinates Names(const Model& model) {
   ModelCoordinates n;
-  for (int v = 0; v < model.nv(); ++v) n.names.push_back(std::string("c").append(std::to_string(v)));
+  for (int v = 0; v < model.nv(); ++v)
+    n.names.push_back(std::string("c").append(std::to_string(v)));
   n.default_q = VectorX::Zero(model.nv());
   return n;
 }
