@@ -46,13 +46,15 @@ std::vector<std::string> AssignPlatesToBodies(
   std::vector<Transform> poses;
   for (std::size_t p = 0; p < plates.plates.size(); ++p) {
     const ForcePlateSignals& s = plates.plates[p];
+    const Eigen::VectorXd normal_force = (s.force * s.rotation.col(2)).cwiseAbs();
+    const double threshold =
+        std::max(options.contact_threshold, options.contact_fraction * normal_force.maxCoeff());
     std::vector<double> distance(links.size(), 0.0);
     int samples = 0;
     // About 100 samples over the trial are enough to judge which foot stands on the plate.
     const Eigen::Index step = std::max<Eigen::Index>(1, plates.time.size() / 200);
     for (Eigen::Index k = 0; k < plates.time.size(); k += step) {
-      const double normal = std::abs(s.force.row(k).dot(s.rotation.col(2).transpose()));
-      if (!(normal > options.contact_threshold) || std::isnan(s.cop(k, 0))) continue;
+      if (!(normal_force[k] > threshold) || std::isnan(s.cop(k, 0))) continue;
       world_poses(plates.time[k], &poses);
       const Vector3 cop = s.cop.row(k).transpose();
       for (std::size_t c = 0; c < links.size(); ++c) {

@@ -107,9 +107,17 @@ DynamicsReport RunDynamics(const DynamicsRequest& request) {
       throw Error(request.c3d.string() + ": " + std::to_string(bodies.size()) +
                   " plate bodies given for " + std::to_string(plates.plates.size()) + " plates");
     if (std::find(bodies.begin(), bodies.end(), "auto") != bodies.end()) {
+      // Each foot body with the points where its children join it (the toes of a calcaneus).
       std::vector<std::string> candidates;
-      for (const std::string& b : request.foot_bodies)
-        if (model.FindLink(b) >= 0) candidates.push_back(b);
+      std::vector<std::vector<Vector3>> points;
+      for (const std::string& b : request.foot_bodies) {
+        const int link = model.FindLink(b);
+        if (link < 0) continue;
+        candidates.push_back(b);
+        points.emplace_back();
+        for (int c = link + 1; c < model.num_links(); ++c)
+          if (model.parent(c) == link) points.back().push_back(model.link(c).placement.p);
+      }
       if (candidates.empty())
         throw Error("dynamics: none of the foot bodies to assign plates to is a link of " +
                     request.model.string());
@@ -130,7 +138,7 @@ DynamicsReport RunDynamics(const DynamicsRequest& request) {
       PlateAssignmentOptions po;
       po.contact_threshold = std::max(request.plate_cop_threshold, 20.0);
       const std::vector<std::string> found =
-          AssignPlatesToBodies(model, plates, candidates, {}, poses, po);
+          AssignPlatesToBodies(model, plates, candidates, points, poses, po);
       for (std::size_t p = 0; p < bodies.size(); ++p) {
         if (bodies[p] != "auto") continue;
         bodies[p] = found[p];

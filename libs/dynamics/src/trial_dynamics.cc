@@ -10,6 +10,34 @@
 
 namespace motid {
 
+namespace {
+
+// A rotation vector r = theta u and r - 2 pi u describe the same rotation; a file may switch
+// between them (near theta = pi). Pick, sample by sample, the one nearest the previous sample so
+// that the coordinates are continuous before they are filtered and differentiated.
+void UnwrapRotationVectors(const Model& model, MatrixX* samples) {
+  for (int i = 0; i < model.num_links(); ++i) {
+    const JointType type = model.joint_type(i);
+    if (type != JointType::kSpherical && type != JointType::kFree) continue;
+    const int c = model.link(i).idx_v + (type == JointType::kFree ? 3 : 0);
+    for (Eigen::Index k = 1; k < samples->rows(); ++k) {
+      const Vector3 prev = samples->row(k - 1).segment<3>(c).transpose();
+      Vector3 r = samples->row(k).segment<3>(c).transpose();
+      const double theta = r.norm();
+      if (theta < 1e-12) continue;
+      const Vector3 u = r / theta;
+      Vector3 best = r;
+      for (int turns = -2; turns <= 2; ++turns) {
+        const Vector3 candidate = (theta + 2.0 * kPi * turns) * u;
+        if ((candidate - prev).norm() < (best - prev).norm()) best = candidate;
+      }
+      samples->row(k).segment<3>(c) = best.transpose();
+    }
+  }
+}
+
+}  // namespace
+
 bool TrialDynamicsOptions::IsValid(std::string* error) const {
   auto fail = [&](const char* why) {
     if (error) *error = why;
@@ -75,6 +103,7 @@ TrialDynamicsResult ComputeTrialDynamics(const Model& model, const ModelCoordina
     samples.col(v) = scale * coordinates.values.col(col);
   }
   if (!samples.allFinite()) throw Error(table + ": a coordinate sample is missing or not finite");
+  UnwrapRotationVectors(model, &samples);
 
   CoordinateFilterOptions filter;
   filter.cutoff_hz = options.cutoff_hz;

@@ -162,3 +162,36 @@ TEST(TrialDynamics, RejectsBadRequests) {
 
 }  // namespace
 }  // namespace motid
+
+namespace motid {
+namespace {
+
+// A free base turning through pi about z: the file switches the rotation vector from +pi to -pi
+// (the same rotation); the moments must not see the jump.
+TEST(TrialDynamics, RotationVectorsAreMadeContinuous) {
+  const Model model = MakeHumanoid();
+  ModelCoordinates names;
+  for (int v = 0; v < model.nv(); ++v)
+    names.names.push_back(std::string("q").append(std::to_string(v)));
+  names.default_q = VectorX::Zero(model.nv());
+  const int rows = 201;
+  TimeTable t;
+  t.labels = names.names;
+  t.time = VectorX::LinSpaced(rows, 0.0, 2.0);
+  t.values = MatrixX::Zero(rows, model.nv());
+  for (int i = 0; i < rows; ++i) {
+    const double yaw = 2.6 + 0.6 * t.time[i];  // through pi at t = 0.9
+    const double wrapped = yaw > M_PI ? yaw - 2.0 * M_PI : yaw;
+    t.values(i, 5) = wrapped;
+  }
+  TrialDynamicsOptions o;
+  o.cutoff_hz = 6.0;
+  const TrialDynamicsResult r = ComputeTrialDynamics(model, names, t, nullptr, o);
+  for (int k = 0; k < r.time.size(); ++k) {
+    EXPECT_NEAR(r.qd(k, 5), 0.6, 1e-3) << r.time[k];
+    EXPECT_NEAR(r.qdd(k, 5), 0.0, 1e-2) << r.time[k];
+  }
+}
+
+}  // namespace
+}  // namespace motid

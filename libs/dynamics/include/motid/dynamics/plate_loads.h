@@ -22,8 +22,11 @@ ExternalLoadsSpec PlateLoadsSpec(const std::vector<std::string>& bodies, int num
 
 /// Choices for AssignPlatesToBodies().
 struct PlateAssignmentOptions {
-  /// [N] a sample is in contact when the plate's normal force exceeds this.
+  /// A sample is in contact when the plate's normal force exceeds this [N] and also
+  /// `contact_fraction` of the plate's peak normal force (plates often read tens of newtons
+  /// unloaded).
   double contact_threshold = 20.0;
+  double contact_fraction = 0.2;
   /// [m] a body farther than this from the centre of pressure (mean over the contact) is not
   /// taken; a plate with no body that near is left unassigned (an empty name).
   double max_distance = 0.25;
@@ -31,9 +34,9 @@ struct PlateAssignmentOptions {
 
 /// For each plate, the candidate body (by link name; its origin and, if given, points fixed in
 /// it) nearest the centre of pressure during contact, averaged over the contact samples.
-/// `link_points[i]` are points in candidate i's frame (e.g. calcaneus origin and toes); empty
-/// means the link origin. `world_poses(t)` returns the world poses of the model at time t.
-/// Plates without contact stay unassigned.
+/// `link_points[i]` are more points in candidate i's frame besides its origin (e.g. where the
+/// toes join a calcaneus); missing entries mean the origin alone. `world_poses(t)` returns the
+/// world poses of the model at time t. Plates without contact stay unassigned.
 /// @throws motid::Error on an unknown candidate body.
 std::vector<std::string> AssignPlatesToBodies(
     const Model& model, const ForcePlateData& plates, const std::vector<std::string>& candidates,

@@ -25,7 +25,8 @@ struct DynamicsRequest {
   /// With `c3d`: per plate, the body it loads; "auto" finds it (AssignPlatesToBodies among
   /// `foot_bodies`), "" leaves the plate out. Empty: every plate "auto".
   std::vector<std::string> plate_bodies;
-  std::vector<std::string> foot_bodies = {"calcn_r", "calcn_l", "toes_r", "toes_l"};
+  /// Candidates for "auto": each with the points where its child links join it.
+  std::vector<std::string> foot_bodies = {"calcn_r", "calcn_l"};
   double plate_cop_threshold = 20.0;  ///< [N] below it a plate carries no load
   TrialDynamicsOptions trial;
 

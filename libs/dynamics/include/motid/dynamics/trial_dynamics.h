@@ -58,7 +58,9 @@ struct TrialDynamicsResult {
 bool IsRotationalCoordinate(const Model& model, int v, const Eigen::Ref<const VectorX>& q);
 
 /// Inverse dynamics of a trial. Columns of `coordinates` are matched to `names` by label; angles
-/// in degrees when coordinates.in_degrees (rotational coordinates only). `loads` may be null.
+/// in degrees when coordinates.in_degrees (rotational coordinates only). Rotation vectors of
+/// spherical and free joints are made continuous first (r and r - 2 pi r/|r| are the same
+/// rotation; files may switch between them near pi). `loads` may be null.
 /// @throws motid::Error on bad options, a table with too few or non-uniform samples (when
 /// filtering), a time range holding no sample, or non-finite data.
 TrialDynamicsResult ComputeTrialDynamics(const Model& model, const ModelCoordinates& names,
