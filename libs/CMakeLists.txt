@@ -1,3 +1,4 @@
+add_subdirectory(core)
 add_subdirectory(spatial)
 add_subdirectory(model)
 add_subdirectory(cmtm)

@@ -13,7 +13,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 #include "motid/model/model.h"
 #include "motid/spatial/types.h"
 

@@ -1,6 +1,6 @@
 motid_add_library(spatial
   SOURCES src/cmtm.cc src/inertia.cc src/motion.cc src/so3.cc src/transform.cc
-  PUBLIC_DEPS Eigen3::Eigen)
+  PUBLIC_DEPS motid::core Eigen3::Eigen)
 
 if(MOTID_BUILD_TESTS)
   motid_add_test(spatial_test

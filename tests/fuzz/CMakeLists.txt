@@ -38,7 +38,7 @@ file(GLOB io_sources CONFIGURE_DEPENDS "${io_dir}/src/*.cc")
 
 set(sanitizers address,undefined)
 add_library(motid_io_fuzz STATIC ${io_sources})
-# io needs only headers from model (motid/model/error.h) and spatial (motid/spatial/types.h).
+# io needs only headers from model (motid/core/error.h) and spatial (motid/spatial/types.h).
 target_include_directories(motid_io_fuzz PUBLIC "${io_dir}/include"
   "${motid_root}/libs/model/include" "${motid_root}/libs/spatial/include"
   PRIVATE "${io_dir}/src")

@@ -6,8 +6,8 @@
 #include <span>
 #include <vector>
 
+#include "motid/core/error.h"
 #include "motid/io/c3d.h"
-#include "motid/model/error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   motid::C3dData c3d;

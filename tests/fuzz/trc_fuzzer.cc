@@ -5,8 +5,8 @@
 #include <sstream>
 #include <string>
 
+#include "motid/core/error.h"
 #include "motid/io/trc.h"
-#include "motid/model/error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));

@@ -4,7 +4,7 @@
 #include <kdl/rigidbodyinertia.hpp>
 #include <kdl/rotationalinertia.hpp>
 
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 
 namespace motid::testing {
 

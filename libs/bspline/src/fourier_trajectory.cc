@@ -7,7 +7,7 @@
 
 #include <Eigen/SVD>
 
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 
 namespace motid {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <utility>
 
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 
 namespace motid {
 

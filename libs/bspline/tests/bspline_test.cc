@@ -9,7 +9,7 @@
 #include <string>
 
 #include "motid/bspline/bspline_trajectory.h"
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 #include "motid/testing/expect_error.h"
 #include "motid/testing/finite_difference.h"
 

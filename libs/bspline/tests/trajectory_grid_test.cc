@@ -13,7 +13,7 @@
 #include "motid/bspline/bspline_trajectory.h"
 #include "motid/bspline/fourier_trajectory.h"
 #include "motid/bspline/trajectory_grid.h"
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 #include "motid/testing/finite_difference.h"
 #include "motid/testing/malloc_counter.h"
 

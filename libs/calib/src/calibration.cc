@@ -6,7 +6,7 @@
 
 #include <ceres/ceres.h>
 
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 
 namespace motid {
 namespace {

@@ -10,7 +10,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/SVD>
 
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 #include "motid/spatial/so3.h"
 
 namespace motid {

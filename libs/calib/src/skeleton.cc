@@ -5,7 +5,7 @@
 
 #include <Eigen/Geometry>
 
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 #include "motid/spatial/skew.h"
 #include "motid/spatial/so3.h"
 

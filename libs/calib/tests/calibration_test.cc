@@ -13,8 +13,8 @@
 
 #include "motid/calib/inverse_kinematics.h"
 #include "motid/calib/skeleton.h"
+#include "motid/core/error.h"
 #include "motid/io/marker_set.h"
-#include "motid/model/error.h"
 #include "motid/model/urdf.h"
 #include "motid/spatial/so3.h"
 

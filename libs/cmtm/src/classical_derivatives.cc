@@ -2,7 +2,7 @@
 
 #include "kinematic_pass.h"
 #include "motid/cmtm/inverse_dynamics.h"
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 
 namespace motid {
 

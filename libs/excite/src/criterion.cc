@@ -9,7 +9,7 @@
 
 #include "motid/cmtm/data.h"
 #include "motid/cmtm/jacobians.h"
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 
 namespace motid {
 namespace {

@@ -7,7 +7,7 @@
 
 #include <Eigen/QR>
 
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 
 namespace motid {
 

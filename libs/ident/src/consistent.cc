@@ -10,7 +10,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/QR>
 
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 
 namespace motid {
 

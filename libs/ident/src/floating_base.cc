@@ -1,6 +1,6 @@
 #include "motid/ident/floating_base.h"
 
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 
 namespace motid {
 

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "motid/cmtm/kinematics.h"
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 #include "motid/spatial/skew.h"
 
 namespace motid {

@@ -5,7 +5,7 @@
 #include <complex>
 #include <string>
 
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 
 namespace motid {
 

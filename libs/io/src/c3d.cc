@@ -8,7 +8,7 @@
 #include <optional>
 
 #include "c3d_binary.h"
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 #include "text_util.h"
 
 namespace motid {

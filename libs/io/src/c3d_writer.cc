@@ -5,9 +5,9 @@
 #include <vector>
 
 #include "c3d_binary.h"
-#include "motid/io/atomic_file.h"
+#include "motid/core/atomic_file.h"
+#include "motid/core/error.h"
 #include "motid/io/c3d.h"
-#include "motid/model/error.h"
 
 namespace motid {
 namespace {

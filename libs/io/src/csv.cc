@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "motid/io/atomic_file.h"
-#include "motid/model/error.h"
+#include "motid/core/atomic_file.h"
+#include "motid/core/error.h"
 #include "table_util.h"
 #include "text_util.h"
 

@@ -9,9 +9,9 @@
 #include <optional>
 #include <set>
 
-#include "motid/io/atomic_file.h"
+#include "motid/core/atomic_file.h"
+#include "motid/core/error.h"
 #include "motid/io/units.h"
-#include "motid/model/error.h"
 #include "text_util.h"
 
 namespace motid {

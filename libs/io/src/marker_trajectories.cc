@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 
 namespace motid {
 

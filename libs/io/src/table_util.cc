@@ -3,7 +3,7 @@
 #include <cmath>
 #include <set>
 
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 #include "text_util.h"
 
 namespace motid::internal {

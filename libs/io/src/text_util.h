@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 
 namespace motid::internal {
 

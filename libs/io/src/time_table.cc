@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 
 namespace motid {
 

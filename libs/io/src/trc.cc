@@ -8,8 +8,8 @@
 #include <map>
 #include <vector>
 
-#include "motid/io/atomic_file.h"
-#include "motid/model/error.h"
+#include "motid/core/atomic_file.h"
+#include "motid/core/error.h"
 #include "text_util.h"
 
 namespace motid {

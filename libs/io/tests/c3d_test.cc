@@ -8,7 +8,7 @@
 #include <random>
 
 #include "c3d_binary.h"
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 #include "test_data.h"
 
 namespace motid {

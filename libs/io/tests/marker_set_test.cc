@@ -5,7 +5,7 @@
 #include <limits>
 #include <sstream>
 
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 #include "test_data.h"
 
 namespace motid {

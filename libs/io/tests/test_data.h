@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 
 namespace motid::testing {
 

@@ -11,7 +11,7 @@
 #include <assimp/scene.h>
 #include <assimp/Importer.hpp>
 
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 
 namespace motid {
 

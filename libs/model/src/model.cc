@@ -5,7 +5,7 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 #include "motid/spatial/skew.h"
 
 namespace motid {

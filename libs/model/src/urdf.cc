@@ -23,7 +23,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 #include "urdf_internal.h"
 
 namespace motid {

@@ -15,7 +15,7 @@
 
 #include <Eigen/Geometry>
 
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 #include "motid/model/urdf.h"
 #include "urdf_internal.h"
 

@@ -21,8 +21,8 @@
 
 #include "motid/cmtm/data.h"
 #include "motid/cmtm/kinematics.h"
+#include "motid/core/error.h"
 #include "motid/io/marker_set.h"
-#include "motid/model/error.h"
 #include "motid/model/urdf.h"
 #include "motid/spatial/so3.h"
 

@@ -7,7 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "model_test_util.h"
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 #include "motid/model/mass_properties.h"
 #include "motid/spatial/so3.h"
 

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "motid/core/error.h"
 #include "motid/model/builders.h"
-#include "motid/model/error.h"
 #include "motid/model/model.h"
 
 namespace motid {

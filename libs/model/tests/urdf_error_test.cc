@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "model_test_util.h"
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 #include "motid/model/urdf.h"
 
 namespace motid {

@@ -14,7 +14,7 @@
 #include "model_test_util.h"
 #include "motid/cmtm/inverse_dynamics.h"
 #include "motid/cmtm/kinematics.h"
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 #include "motid/model/mass_properties.h"
 #include "motid/model/urdf.h"
 #include "motid/spatial/so3.h"

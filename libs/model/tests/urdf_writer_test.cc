@@ -13,8 +13,8 @@
 
 #include "model_test_util.h"
 #include "motid/cmtm/inverse_dynamics.h"
+#include "motid/core/error.h"
 #include "motid/model/builders.h"
-#include "motid/model/error.h"
 #include "motid/model/urdf.h"
 #include "motid/spatial/so3.h"
 #include "motid/testing/random_state.h"

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <string>
 
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 
 namespace motid {
 

@@ -9,7 +9,7 @@
 
 #include "motid/cmtm/inverse_dynamics.h"
 #include "motid/cmtm/jacobians.h"
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 #include "motid/spatial/skew.h"
 #include "motid/spatial/so3.h"
 

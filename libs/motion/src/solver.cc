@@ -6,7 +6,7 @@
 #include <ceres/gradient_problem.h>
 #include <ceres/gradient_problem_solver.h>
 
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 
 namespace motid {
 

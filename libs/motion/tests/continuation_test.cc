@@ -5,8 +5,8 @@
 
 #include "motid/bspline/bspline_trajectory.h"
 #include "motid/bspline/trajectory_grid.h"
+#include "motid/core/error.h"
 #include "motid/model/builders.h"
-#include "motid/model/error.h"
 #include "motid/motion/continuation.h"
 #include "via_problem.h"
 

@@ -7,8 +7,8 @@
 
 #include "motid/bspline/bspline_trajectory.h"
 #include "motid/bspline/trajectory_grid.h"
+#include "motid/core/error.h"
 #include "motid/model/builders.h"
-#include "motid/model/error.h"
 #include "motid/motion/problem.h"
 #include "motid/spatial/so3.h"
 #include "motid/testing/finite_difference.h"

@@ -6,8 +6,8 @@
 
 #include "motid/bspline/bspline_trajectory.h"
 #include "motid/bspline/trajectory_grid.h"
+#include "motid/core/error.h"
 #include "motid/model/builders.h"
-#include "motid/model/error.h"
 #include "motid/motion/solver.h"
 #include "via_problem.h"
 

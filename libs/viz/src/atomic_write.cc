@@ -10,7 +10,7 @@
 #include <string>
 #include <system_error>
 
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 
 namespace motid::internal {
 

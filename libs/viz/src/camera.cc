@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "motid/cmtm/kinematics.h"
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 #include "view.h"
 
 namespace motid {

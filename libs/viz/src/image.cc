@@ -9,7 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "atomic_write.h"
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 
 namespace motid {
 

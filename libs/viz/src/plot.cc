@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "canvas.h"
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 #include "ticks.h"
 
 namespace motid {

@@ -7,7 +7,7 @@
 
 #include "canvas.h"
 #include "motid/cmtm/kinematics.h"
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 #include "ticks.h"
 #include "view.h"
 

@@ -12,7 +12,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "atomic_write.h"
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 
 namespace motid {
 

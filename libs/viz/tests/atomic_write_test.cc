@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 #include "test_util.h"
 
 namespace motid::internal {

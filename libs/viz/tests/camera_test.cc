@@ -7,8 +7,8 @@
 #include <numbers>
 
 #include "motid/cmtm/kinematics.h"
+#include "motid/core/error.h"
 #include "motid/model/builders.h"
-#include "motid/model/error.h"
 
 namespace motid {
 namespace {

@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 #include "test_util.h"
 
 namespace motid {

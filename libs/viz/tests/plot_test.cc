@@ -6,7 +6,7 @@
 #include <cmath>
 #include <limits>
 
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 #include "test_util.h"
 
 namespace motid {

@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "motid/cmtm/kinematics.h"
+#include "motid/core/error.h"
 #include "motid/model/builders.h"
-#include "motid/model/error.h"
 #include "test_util.h"
 
 namespace motid {

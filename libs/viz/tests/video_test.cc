@@ -7,7 +7,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 #include "test_util.h"
 
 namespace motid {

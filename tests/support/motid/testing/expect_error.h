@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 
 namespace motid::testing {
 

@@ -1,16 +1,37 @@
-#include "motid/io/atomic_file.h"
+#include "motid/core/atomic_file.h"
 
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 
-#include "motid/model/error.h"
-#include "test_data.h"
+#include <unistd.h>
+
+#include "motid/core/error.h"
 
 namespace motid {
 namespace {
+
+// A fresh empty folder, removed with its contents when the object goes.
+class ScratchDir {
+ public:
+  ScratchDir() {
+    std::string pattern = (std::filesystem::temp_directory_path() / "motid_core_XXXXXX").string();
+    if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
+    path_ = pattern;
+  }
+  ~ScratchDir() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path_, ignored);
+  }
+  const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
+
+ private:
+  std::filesystem::path path_;
+};
 
 std::string Slurp(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -26,7 +47,7 @@ int CountEntries(const std::filesystem::path& dir) {
 }
 
 TEST(AtomicFile, WritesAndReplaces) {
-  testing::ScratchDir dir;
+  ScratchDir dir;
   const auto path = dir / "out.txt";
   WriteFileAtomically(path, "first");
   EXPECT_EQ(Slurp(path), "first");
@@ -39,7 +60,7 @@ TEST(AtomicFile, WritesAndReplaces) {
 }
 
 TEST(AtomicFile, FailedWriterLeavesOldContents) {
-  testing::ScratchDir dir;
+  ScratchDir dir;
   const auto path = dir / "keep.txt";
   WriteFileAtomically(path, "old");
   EXPECT_THROW(WriteFileAtomically(path,
@@ -53,7 +74,7 @@ TEST(AtomicFile, FailedWriterLeavesOldContents) {
 }
 
 TEST(AtomicFile, MissingFolderIsAnError) {
-  testing::ScratchDir dir;
+  ScratchDir dir;
   const auto path = dir / "no" / "such" / "file.txt";
   try {
     WriteFileAtomically(path, "x");
