@@ -93,9 +93,9 @@ int Main(int argc, char** argv) {
     const std::string prefix = "motid " + std::string(r.name);
     try {
       return r.action();
-    } catch (const Error& e) {
+    } catch (const Error& e) {  // bad input (exit 2) or a failed computation (exit 1)
       PrintError(prefix, e.what());
-      return kExitBadInput;
+      return ExitCodeOf(e.tier());
     } catch (const std::exception& e) {
       PrintError(prefix, e.what());
       return kExitFailure;

@@ -85,5 +85,34 @@ TEST(AtomicFile, MissingFolderIsAnError) {
   EXPECT_THROW(WriteFileAtomically(std::filesystem::path(), "x"), Error);
 }
 
+TEST(AtomicFile, TemporaryNamesKeepTheExtensionAndDiffer) {
+  const std::filesystem::path a = TemporarySibling("out/clip.mp4");
+  const std::filesystem::path b = TemporarySibling("out/clip.mp4");
+  EXPECT_EQ(a.parent_path(), "out");
+  EXPECT_EQ(a.extension(), ".mp4");
+  EXPECT_NE(a, b);
+}
+
+TEST(AtomicFile, FailuresToWriteAreComputationErrorsAndBadNamesBadInput) {
+  ScratchDir dir;
+  try {
+    WriteFileAtomically(dir / "missing" / "a.png", "x");
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.tier(), ErrorTier::kComputationFailed) << e.what();
+  }
+  try {
+    WriteFileAtomically(std::filesystem::path(), "x");
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.tier(), ErrorTier::kBadInput) << e.what();
+  }
+  // ReplaceFile removes what it could not move.
+  const std::filesystem::path from = dir / "from.txt";
+  WriteFileAtomically(from, "y");
+  EXPECT_THROW(ReplaceFile(from, dir / "missing" / "to.txt"), ComputationError);
+  EXPECT_FALSE(std::filesystem::exists(from));
+}
+
 }  // namespace
 }  // namespace motid

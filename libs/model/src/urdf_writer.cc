@@ -1,13 +1,9 @@
 // URDF writing (conventions in urdf.h and docs/urdf.md).
-#include <fcntl.h>
-#include <unistd.h>
 
-#include <cerrno>
 #include <cmath>
 #include <filesystem>
 #include <map>
 #include <optional>
-#include <random>
 #include <set>
 #include <string>
 #include <string_view>
@@ -15,6 +11,7 @@
 
 #include <Eigen/Geometry>
 
+#include "motid/core/atomic_file.h"
 #include "motid/core/error.h"
 #include "motid/model/urdf.h"
 #include "urdf_internal.h"
@@ -286,52 +283,6 @@ class UrdfWriter {
   std::map<std::string, Eigen::Vector4d> materials_;
   std::string out_, markers_;
 };
-
-std::string ErrnoMessage() { return std::error_code(errno, std::generic_category()).message(); }
-
-// Writes to a fresh file next to `path` and renames it over `path`, so readers never see a
-// partly written file.
-void WriteFileAtomically(const std::string& path, const std::string& content) {
-  const fs::path target(path);
-  if (target.filename().empty()) throw Error(path + ": not a file name");
-  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  std::random_device entropy;
-  std::string temp;
-  int fd = -1;
-  for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
-    std::string name(".");
-    name.append(target.filename().string()).append(".").append(std::to_string(::getpid()));
-    name.append(".").append(std::to_string(entropy())).append(".tmp");
-    temp = (dir / name).string();
-    fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (fd < 0 && errno != EEXIST) break;
-  }
-  if (fd < 0) throw Error(path + ": cannot create a temporary file: " + ErrnoMessage());
-  size_t done = 0;
-  while (done < content.size()) {
-    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const std::string why = ErrnoMessage();
-      ::close(fd);
-      ::unlink(temp.c_str());
-      throw Error(path + ": write failed: " + why);
-    }
-    done += static_cast<size_t>(n);
-  }
-  const bool synced = ::fsync(fd) == 0;
-  std::string why = synced ? "" : ErrnoMessage();
-  if (::close(fd) != 0 && synced) why = ErrnoMessage();
-  if (!why.empty()) {
-    ::unlink(temp.c_str());
-    throw Error(path + ": write failed: " + why);
-  }
-  if (::rename(temp.c_str(), path.c_str()) != 0) {
-    const std::string why = ErrnoMessage();
-    ::unlink(temp.c_str());
-    throw Error(path + ": cannot replace the file: " + why);
-  }
-}
 
 fs::path OutputDirectory(const std::string& path) {
   std::error_code ec;

@@ -8,7 +8,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "atomic_write.h"
+#include "motid/core/atomic_file.h"
 #include "motid/core/error.h"
 
 namespace motid {
@@ -36,8 +36,8 @@ void WritePng(const std::string& path, const Image& image) {
   cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
   std::vector<uchar> bytes;
   if (!cv::imencode(".png", bgr, bytes)) throw Error(path + ": PNG encoding failed");
-  internal::WriteBytesAtomically(
-      path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  WriteFileAtomically(path,
+                      std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 Image TileImages(const std::vector<Image>& images, int columns, Color background) {

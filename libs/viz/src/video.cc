@@ -11,7 +11,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "atomic_write.h"
+#include "motid/core/atomic_file.h"
 #include "motid/core/error.h"
 
 namespace motid {
@@ -43,7 +43,7 @@ struct VideoWriter::Impl {
 
   // Opens a video container at a temporary name; false if no backend accepts it.
   bool OpenVideo(const fs::path& path, int fourcc) {
-    temporary = internal::TemporarySibling(path);
+    temporary = TemporarySibling(path);
     // FFmpeg first; the built-in Motion-JPEG writer as the last resort for AVI. GStreamer is left
     // out: its pipelines vary between installations.
     std::vector<int> backends = {cv::CAP_FFMPEG};
@@ -169,7 +169,7 @@ void VideoWriter::Close() {
   v.closed = true;
   if (v.format == VideoFormat::kImageSequence) return;
   v.writer.release();
-  internal::ReplaceFile(v.temporary, v.output_path);
+  ReplaceFile(v.temporary, v.output_path);
 }
 
 VideoFormat VideoWriter::format() const { return impl_->format; }
