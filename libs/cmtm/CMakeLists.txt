@@ -6,7 +6,7 @@ motid_add_library(cmtm
 
 if(MOTID_BUILD_TESTS)
   motid_add_test(cmtm_test
-    SOURCES tests/kinematics_test.cc tests/inverse_dynamics_test.cc
+    SOURCES tests/kinematics_test.cc tests/inverse_dynamics_test.cc tests/data_model_test.cc
     DEPS motid::cmtm motid::test_support)
 endif()
 if(MOTID_BUILD_TESTS)

@@ -1,10 +1,12 @@
 #include "motid/cmtm/data.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 
 namespace motid {
 
-Data::Data(const Model& model) {
+Data::Data(const Model& model) : model_id_(model.id()) {
   const int n = model.num_links();
   pose.assign(n, Transform());
   pose_rel.assign(n, Transform());
@@ -44,4 +46,16 @@ Data::Data(const Model& model) {
   X_rel.assign(n, Cmtm());
 }
 
+namespace internal {
+
+void AbortOnDataOfAnotherModel(const Model& model, const Data& data) {
+  std::fprintf(stderr,
+               "motid: Data made for another Model (Data of model id %llu used with model '%s', "
+               "id %llu): make one Data per Model\n",
+               static_cast<unsigned long long>(data.model_id()), model.name().c_str(),
+               static_cast<unsigned long long>(model.id()));
+  std::abort();
+}
+
+}  // namespace internal
 }  // namespace motid

@@ -9,6 +9,7 @@ const VectorX& ComputeInverseDynamics(const Model& model, const Eigen::Ref<const
                                       const Eigen::Ref<const VectorX>& qd,
                                       const Eigen::Ref<const VectorX>& qdd, Data* data) {
   assert(q.size() == model.nv() && qd.size() == model.nv() && qdd.size() == model.nv());
+  CheckDataIsFor(model, *data);
   internal::ForwardPass<false, true>(model, q.data(), qd.data(), qdd.data(),
                                      internal::GravityBaseAcceleration(model), data);
   data->gravity_in_vdot = true;

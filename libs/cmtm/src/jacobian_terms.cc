@@ -213,6 +213,7 @@ void ComputeJacobianTermsFor(Isa isa, const Model& model, const Eigen::Ref<const
                              const Eigen::Ref<const VectorX>& qdd, JacobianTermsKind kind,
                              Data* data) {
   assert(q.size() == model.nv() && qd.size() == model.nv() && qdd.size() == model.nv());
+  CheckDataIsFor(model, *data);
 #ifdef MOTID_HAVE_AVX2_KERNELS
   if (isa == Isa::kAvx2Fma) {
     assert(Avx2FmaAvailable());

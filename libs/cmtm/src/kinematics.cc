@@ -6,6 +6,7 @@ namespace motid {
 
 void ComputeForwardKinematics(const Model& model, const Eigen::Ref<const VectorX>& q, Data* data) {
   assert(q.size() == model.nv());
+  CheckDataIsFor(model, *data);
   for (int i = 0; i < model.num_links(); ++i) {
     const Link& L = model.link(i);
     internal::RelativePose(model, i, q.data() + L.idx_v, &data->pose_rel[i]);
@@ -17,6 +18,7 @@ void ComputeForwardKinematics(const Model& model, const Eigen::Ref<const VectorX
                               const Eigen::Ref<const VectorX>& qd,
                               const Eigen::Ref<const VectorX>& qdd, Data* data) {
   assert(q.size() == model.nv() && qd.size() == model.nv() && qdd.size() == model.nv());
+  CheckDataIsFor(model, *data);
   internal::ForwardPass<true, false>(model, q.data(), qd.data(), qdd.data(), Vector6::Zero(), data);
   data->gravity_in_vdot = false;
 }
@@ -25,6 +27,7 @@ void ComputeForwardKinematicsByCmtm(const Model& model, const Eigen::Ref<const V
                                     const Eigen::Ref<const VectorX>& qd,
                                     const Eigen::Ref<const VectorX>& qdd, Data* data) {
   assert(q.size() == model.nv() && qd.size() == model.nv() && qdd.size() == model.nv());
+  CheckDataIsFor(model, *data);
   for (int i = 0; i < model.num_links(); ++i) {
     const Link& L = model.link(i);
     const int iv = L.idx_v;

@@ -1,5 +1,6 @@
 #include "motid/model/model.h"
 
+#include <atomic>
 #include <cmath>
 #include <set>
 
@@ -85,7 +86,9 @@ void ModelBuilder::SetLimits(int link, const JointLimits& limits) {
 
 Model ModelBuilder::Finalize() const {
   if (links_.empty()) throw Error("model '" + name_ + "' has no links");
+  static std::atomic<std::uint64_t> next_id{1};
   Model m;
+  m.id_ = next_id.fetch_add(1, std::memory_order_relaxed);
   m.name_ = name_;
   m.links_ = links_;
   m.gravity_ = gravity_;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include <tbb/parallel_for.h>
@@ -428,12 +429,13 @@ double MotionProblem::Evaluate(const VectorX& z, VectorX* gradient) const {
   std::vector<double> values(chunks, 0.0);
   std::vector<VectorX> grads(gradient ? chunks : 0);
   auto body = [&](int c) {
+    // One workspace per thread, made again for another Model: compared by Model::id(), not by
+    // address, since a Model rebuilt at the same address is another Model.
     thread_local std::unique_ptr<Workspace> ws;
-    thread_local const Model* ws_model = nullptr;
-    if (!ws || ws_model != &model_ || ws->q.size() != model_.nv() ||
-        static_cast<int>(ws->w_dyn.size()) != model_.num_links()) {
+    thread_local std::uint64_t ws_model_id = 0;
+    if (!ws || ws_model_id != model_.id()) {
       ws = std::make_unique<Workspace>(model_);
-      ws_model = &model_;
+      ws_model_id = model_.id();
     }
     const int begin = static_cast<int>(static_cast<long>(K) * c / chunks);
     const int end = static_cast<int>(static_cast<long>(K) * (c + 1) / chunks);

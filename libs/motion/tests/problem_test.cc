@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <optional>
 #include <random>
 
 #include "motid/bspline/bspline_trajectory.h"
@@ -128,6 +129,28 @@ TEST(MotionProblem, ResultDoesNotDependOnThreadCount) {
   VectorX ga, gb;
   EXPECT_EQ(a.Evaluate(z, &ga), b.Evaluate(z, &gb));
   EXPECT_EQ(ga, gb);
+}
+
+TEST(MotionProblem, AModelRebuiltAtTheSameAddressGetsItsOwnWorkspace) {
+  // The thread-local workspace of Evaluate must not be reused for another Model that happens to
+  // sit where the last one was (the Data inside it would belong to the old Model).
+  std::optional<Model> holder;
+  holder.emplace(MakeSerialRevoluteChain(4));
+  const Model* address = &*holder;
+  MotionProblemOptions options;
+  options.num_threads = 1;  // the workspace of this thread
+  double first = 0.0;
+  {
+    const Fixture s = MakeFixture(*holder, 6);
+    MotionProblem problem(*holder, s.trajectory, s.times, AllTerms(*holder), options);
+    first = problem.Evaluate(problem.InitialVariables(s.params), nullptr);
+  }
+  holder.reset();
+  holder.emplace(MakeSerialRevoluteChain(4));
+  ASSERT_EQ(&*holder, address);
+  const Fixture s = MakeFixture(*holder, 6);
+  MotionProblem problem(*holder, s.trajectory, s.times, AllTerms(*holder), options);
+  EXPECT_EQ(problem.Evaluate(problem.InitialVariables(s.params), nullptr), first);
 }
 
 TEST(MotionProblem, RejectsBadTerms) {

@@ -1,6 +1,7 @@
 // The workspace of the CMTM algorithms: allocated once per Model, reused for every call.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "motid/model/joint.h"
@@ -18,6 +19,10 @@ class Data {
   explicit Data(const Model& model);
 
   int num_links() const { return static_cast<int>(pose.size()); }
+  /// The id of the Model this Data was made for (Model::id()).
+  std::uint64_t model_id() const { return model_id_; }
+  /// True if this Data was made for `model` (or a copy of it).
+  bool IsFor(const Model& model) const { return model_id_ == model.id(); }
 
   // ---- kinematics (ComputeForwardKinematics, ComputeInverseDynamics) ----
   std::vector<Transform> pose;      ///< A_i: link frame in the world
@@ -70,6 +75,21 @@ class Data {
   // ---- CMTM chain product (ComputeForwardKinematicsByCmtm) ----
   std::vector<Cmtm> X;      ///< X_i (Eq. 40)
   std::vector<Cmtm> X_rel;  ///< X_i^{p(i)}
+
+ private:
+  std::uint64_t model_id_ = 0;
 };
+
+namespace internal {
+[[noreturn]] void AbortOnDataOfAnotherModel(const Model& model, const Data& data);
+}  // namespace internal
+
+/// Where an algorithm starts: aborts with a message if `data` was made for another Model. One
+/// comparison, always on: a Data of another Model (or of a Model rebuilt at the same address)
+/// would otherwise be read out of bounds or silently give another model's results.
+inline void CheckDataIsFor(const Model& model, const Data& data) {
+  if (!data.IsFor(model)) [[unlikely]]
+    internal::AbortOnDataOfAnotherModel(model, data);
+}
 
 }  // namespace motid

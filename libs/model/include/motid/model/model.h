@@ -1,6 +1,7 @@
 // The kinematic tree: an immutable Model built by ModelBuilder.
 #pragma once
 
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <string_view>
@@ -41,6 +42,10 @@ class Model {
   Model() = default;
 
   const std::string& name() const { return name_; }
+  /// The identity of this tree: unique to each ModelBuilder::Finalize() (0 for a default-made
+  /// Model), kept by copies and WithGravity(), which have the same links. A Data records the id
+  /// of the Model it was made for, so that using it with another Model is caught (Data::IsFor).
+  std::uint64_t id() const { return id_; }
   int num_links() const { return static_cast<int>(links_.size()); }
   /// Number of joint coordinates (== velocity variables; spherical and free joints use rotation
   /// vectors).
@@ -102,6 +107,7 @@ class Model {
   std::vector<Vector3> joint_axes_;
   Vector3 gravity_ = Vector3(0.0, 0.0, -9.81);
   int nv_ = 0;
+  std::uint64_t id_ = 0;
 };
 
 /// Builds a Model link by link. Throws motid::Error on invalid input (naming the link).
