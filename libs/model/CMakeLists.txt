@@ -8,7 +8,7 @@ find_path(MOTID_TINYXML_INCLUDE_DIR tinyxml.h REQUIRED)
 find_library(MOTID_TINYXML_LIBRARY tinyxml REQUIRED)
 
 motid_add_library(model
-  SOURCES src/builders.cc src/joint.cc src/model.cc src/mass_properties.cc src/mesh.cc src/urdf.cc
+  SOURCES src/builders.cc src/coordinate_names.cc src/joint.cc src/model.cc src/mass_properties.cc src/mesh.cc src/urdf.cc
           src/urdf_writer.cc
   PUBLIC_DEPS motid::spatial
   PRIVATE_DEPS urdfdom::urdfdom_model urdfdom_headers::urdfdom_headers

@@ -1,4 +1,5 @@
 #include "motid/excite/design.h"
+#include "motid/model/coordinate_names.h"
 
 #include <algorithm>
 #include <chrono>
@@ -16,14 +17,6 @@
 
 namespace motid {
 namespace {
-
-std::vector<std::string> CoordinateNames(const Model& model) {
-  std::vector<std::string> names;
-  for (const Link& l : model.links())
-    for (int k = 0; k < l.nv; ++k)
-      names.push_back(l.nv == 1 ? l.joint_name : l.joint_name + "[" + std::to_string(k) + "]");
-  return names;
-}
 
 // criterion + penalties of the bounds.
 class Objective final : public ceres::FirstOrderFunction {
