@@ -2,7 +2,7 @@ find_package(yaml-cpp REQUIRED)
 
 motid_add_library(io
   SOURCES src/c3d.cc src/c3d_binary.cc src/c3d_writer.cc src/csv.cc
-          src/marker_set.cc src/marker_trajectories.cc src/opensim_table.cc src/table_util.cc
+          src/marker_file.cc src/marker_set.cc src/marker_trajectories.cc src/opensim_table.cc src/table_util.cc
           src/text_util.cc src/time_table.cc src/trc.cc src/units.cc
   PUBLIC_DEPS motid::core motid::spatial Eigen3::Eigen
   PRIVATE_DEPS yaml-cpp)
