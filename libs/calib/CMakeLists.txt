@@ -2,7 +2,7 @@
 find_package(Ceres REQUIRED)
 find_package(TBB REQUIRED)
 motid_add_library(calib
-  SOURCES src/skeleton.cc src/inverse_kinematics.cc src/calibration.cc
+  SOURCES src/skeleton.cc src/inverse_kinematics.cc src/calibration.cc src/calibrate_subject.cc
   PUBLIC_DEPS motid::model motid::io
   PRIVATE_DEPS Ceres::ceres TBB::tbb)
 
