@@ -19,6 +19,7 @@
 #include <CLI/CLI.hpp>
 
 #include "json_writer.h"
+#include "motid/calib/calibrate_subject.h"
 #include "motid/calib/calibration.h"
 #include "motid/calib/inverse_kinematics.h"
 #include "motid/calib/skeleton.h"
@@ -26,10 +27,12 @@
 #include "motid/cmtm/kinematics.h"
 #include "motid/io/c3d.h"
 #include "motid/io/csv.h"
+#include "motid/io/marker_file.h"
 #include "motid/io/marker_set.h"
 #include "motid/io/marker_trajectories.h"
 #include "motid/io/opensim_table.h"
 #include "motid/io/trc.h"
+#include "motid/model/coordinate_names.h"
 #include "motid/model/urdf.h"
 #include "motid/viz/camera.h"
 #include "motid/viz/image.h"
@@ -52,81 +55,7 @@ struct CalibrateArgs {
   bool no_video = false;
 };
 
-double Seconds(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-// Typed access to the config with file:line: key in every message.
-class Reader {
- public:
-  explicit Reader(const ConfigFile& config) : config_(config) {
-    const fs::path dir = fs::absolute(config.path()).parent_path();
-    root_ = dir;
-    if (config.root()["project_root"])
-      root_ = (dir / String(config.root()["project_root"], "project_root")).lexically_normal();
-  }
-  std::string Where(const YAML::Node& node, const std::string& key) const {
-    return config_.Where(node, key);
-  }
-  void CheckKeys(const YAML::Node& node, const std::string& key,
-                 std::initializer_list<std::string_view> allowed) const {
-    if (!node.IsMap()) throw Error(Where(node, key) + ": expected a mapping");
-    config_.CheckKeys(node, key, allowed);
-  }
-  std::string String(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsScalar()) throw Error(Where(node, key) + ": expected a value");
-    return node.Scalar();
-  }
-  double Number(const YAML::Node& node, const std::string& key) const {
-    return ParseNumber(String(node, key), Where(node, key));
-  }
-  int Integer(const YAML::Node& node, const std::string& key, int min) const {
-    const double x = Number(node, key);
-    if (x != std::floor(x) || x < min || x > 1e9)
-      throw Error(Where(node, key) + ": expected an integer >= " + std::to_string(min));
-    return static_cast<int>(x);
-  }
-  std::vector<std::string> Names(const YAML::Node& node, const std::string& key) const {
-    std::vector<std::string> names;
-    if (node.IsScalar()) return {node.Scalar()};
-    if (!node.IsSequence()) throw Error(Where(node, key) + ": expected a list of names");
-    for (std::size_t i = 0; i < node.size(); ++i)
-      names.push_back(String(node[i], key + "[" + std::to_string(i) + "]"));
-    return names;
-  }
-  VectorX Numbers(const YAML::Node& node, const std::string& key, int size) const {
-    if (!node.IsSequence() || static_cast<int>(node.size()) != size)
-      throw Error(Where(node, key) + ": expected a list of " + std::to_string(size) + " numbers");
-    VectorX v(size);
-    for (int i = 0; i < size; ++i) v[i] = Number(node[i], key + "[" + std::to_string(i) + "]");
-    return v;
-  }
-  /// A path relative to the project root; "../shared/..." is taken from $MOTID_SHARED when set.
-  fs::path Path(const YAML::Node& node, const std::string& key) const {
-    const std::string text = String(node, key);
-    const fs::path path = ResolveConfigPath(text, root_);
-    std::error_code ec;
-    if (!fs::is_regular_file(path, ec))
-      throw Error(Where(node, key) + ": no such file " + path.string());
-    return path;
-  }
-
- private:
-  const ConfigFile& config_;
-  fs::path root_;
-};
-
 // ---- coordinates ----
-
-/// Coordinate names: <joint> for 1-DOF joints, <joint>[k] for the others.
-std::vector<std::string> CoordinateNames(const Model& model) {
-  std::vector<std::string> names;
-  for (const Link& link : model.links())
-    for (int k = 0; k < link.nv; ++k)
-      names.push_back(link.nv == 1 ? link.joint_name
-                                   : link.joint_name + "[" + std::to_string(k) + "]");
-  return names;
-}
 
 // ---- trials ----
 
@@ -138,69 +67,15 @@ struct TrialSpec {
   VectorX weights;              // per marker of the skeleton
 };
 
-struct Trial {
-  VectorX time;
-  MatrixX measured;  // F x 3M in skeleton order, world frame, NaN = missing
-  int matched = 0;   // markers of the set found in the file
-};
-
-Trial LoadTrial(const TrialSpec& spec, const Skeleton& skeleton,
-                const std::map<std::string, std::string>& marker_map, char lab_up) {
-  std::string ext = spec.file.extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  MarkerTrajectories data;
-  if (ext == ".trc") {
-    data = ReadTrc(spec.file);
-  } else if (ext == ".c3d") {
-    data = ReadC3d(spec.file).markers;
-  } else {
+MarkerTrial LoadTrial(const TrialSpec& spec, const Skeleton& skeleton,
+                      const std::map<std::string, std::string>& marker_map, char lab_up) {
+  if (!IsMarkerFile(spec.file))
     throw Error(spec.where + ": " + spec.file.string() + ": expected a .trc or .c3d file");
-  }
-  Trial trial;
-  std::vector<int> rows;
-  for (int f = 0; f < data.num_frames(); ++f) {
-    const double t = data.time[f];
-    if (spec.time && (t < (*spec.time)[0] - 1e-9 || t > (*spec.time)[1] + 1e-9)) continue;
-    rows.push_back(f);
-  }
-  if (rows.empty())
-    throw Error(spec.where + ": " + spec.file.string() + ": no frames in the time range");
-  const int M = skeleton.num_markers();
-  trial.time.resize(rows.size());
-  trial.measured = MatrixX::Constant(rows.size(), 3 * M, kNaN);
-  std::vector<int> column(M, -1);
-  for (int l = 0; l < data.num_markers(); ++l) {
-    const auto it = marker_map.find(data.labels[l]);
-    const std::string name = it != marker_map.end() ? it->second : data.labels[l];
-    const int m = skeleton.markers().Find(name);
-    if (m >= 0 && column[m] < 0) column[m] = l;
-  }
-  for (int m = 0; m < M; ++m) trial.matched += column[m] >= 0;
-  if (trial.matched == 0)
-    throw Error(spec.where + ": " + spec.file.string() +
-                ": no marker of the marker set is in the file (a marker_map may be needed)");
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    trial.time[r] = data.time[rows[r]];
-    for (int m = 0; m < M; ++m) {
-      if (column[m] < 0) continue;
-      const Vector3 p = data.Position(rows[r], column[m]);
-      // A y-up lab (OpenSim's convention) maps into the z-up world as (x, y, z) -> (x, -z, y).
-      const Vector3 w = lab_up == 'y' ? Vector3(p.x(), -p.z(), p.y()) : p;
-      trial.measured.block<1, 3>(r, 3 * m) = w.transpose();
-    }
-  }
-  return trial;
-}
-
-/// `count` row indices spread evenly over [0, rows).
-std::vector<int> SampleRows(int rows, int count) {
-  std::vector<int> out;
-  count = std::min(count, rows);
-  for (int k = 0; k < count; ++k)
-    out.push_back(count == 1 ? rows / 2
-                             : static_cast<int>(std::lround(k * (rows - 1.0) / (count - 1.0))));
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-  return out;
+  return MatchMarkerTrial(ReadMarkerFile(spec.file), skeleton,
+                          {.marker_map = marker_map,
+                           .lab_up = lab_up,
+                           .time = spec.time,
+                           .where = spec.where + ": " + spec.file.string()});
 }
 
 // ---- the request ----
@@ -225,7 +100,7 @@ struct Request {
   bool video = true;
 };
 
-VectorX MarkerWeights(const Reader& in, const YAML::Node& node, const std::string& key,
+VectorX MarkerWeights(const Config& in, const YAML::Node& node, const std::string& key,
                       const MarkerSet& markers, double default_weight) {
   VectorX w = VectorX::Constant(markers.size(), default_weight);
   if (!node) return w;
@@ -247,15 +122,15 @@ VectorX MarkerWeights(const Reader& in, const YAML::Node& node, const std::strin
   return w;
 }
 
-TrialSpec ReadTrialSpec(const Reader& in, const YAML::Node& node, const std::string& key,
+TrialSpec ReadTrialSpec(const Config& in, const YAML::Node& node, const std::string& key,
                         const MarkerSet& markers, double default_weight) {
-  in.CheckKeys(node, key, {"file", "time", "calibration_frames", "marker_weights"});
+  in.Keys(node, key, {"file", "time", "calibration_frames", "marker_weights"});
   TrialSpec spec;
   spec.where = in.Where(node, key);
   if (!node["file"]) throw Error(spec.where + ": missing key 'file'");
   spec.file = in.Path(node["file"], key + ".file");
   if (node["time"]) {
-    spec.time = in.Numbers(node["time"], key + ".time", 2);
+    spec.time = in.Numbers(node["time"], key + ".time", 2, false);
     if (!((*spec.time)[0] <= (*spec.time)[1]))
       throw Error(in.Where(node["time"], key + ".time") + ": start must not exceed end");
   }
@@ -268,12 +143,12 @@ TrialSpec ReadTrialSpec(const Reader& in, const YAML::Node& node, const std::str
 }
 
 // Free parameters from the geometry section.
-std::vector<GeometryParameter> ReadGeometry(const Reader& in, const YAML::Node& node,
+std::vector<GeometryParameter> ReadGeometry(const Config& in, const YAML::Node& node,
                                             const Model& model, const MarkerSet& markers,
                                             double* marker_noise) {
   std::vector<GeometryParameter> params;
   if (!node) return params;
-  in.CheckKeys(node, "geometry", {"scale", "joint_offsets", "marker_offsets", "marker_noise"});
+  in.Keys(node, "geometry", {"scale", "joint_offsets", "marker_offsets", "marker_noise"});
   const auto bound_sigma = [&](const YAML::Node& n, const std::string& key, double* lower,
                                double* upper, double* sigma, bool offsets) {
     if (offsets && n["bound"]) {
@@ -289,7 +164,7 @@ std::vector<GeometryParameter> ReadGeometry(const Reader& in, const YAML::Node& 
     }
   };
   if (const YAML::Node s = node["scale"]) {
-    in.CheckKeys(s, "geometry.scale", {"mode", "links", "lower", "upper", "sigma"});
+    in.Keys(s, "geometry.scale", {"mode", "links", "lower", "upper", "sigma"});
     const std::string mode = s["mode"] ? in.String(s["mode"], "geometry.scale.mode") : "uniform";
     if (mode != "uniform" && mode != "per_axis")
       throw Error(in.Where(s["mode"], "geometry.scale.mode") +
@@ -300,7 +175,8 @@ std::vector<GeometryParameter> ReadGeometry(const Reader& in, const YAML::Node& 
       throw Error(in.Where(s, "geometry.scale") + ": lower <= 1 <= upper is required");
     std::vector<int> links;
     const std::vector<std::string> names =
-        s["links"] ? in.Names(s["links"], "geometry.scale.links") : std::vector<std::string>{};
+        s["links"] ? in.Strings(s["links"], "geometry.scale.links", true)
+                   : std::vector<std::string>{};
     if (names.empty() || (names.size() == 1 && names[0] == "all")) {
       for (int i = 0; i < model.num_links(); ++i) links.push_back(i);
     } else {
@@ -327,11 +203,11 @@ std::vector<GeometryParameter> ReadGeometry(const Reader& in, const YAML::Node& 
     }
   }
   if (const YAML::Node j = node["joint_offsets"]) {
-    in.CheckKeys(j, "geometry.joint_offsets", {"joints", "bound", "sigma"});
+    in.Keys(j, "geometry.joint_offsets", {"joints", "bound", "sigma"});
     double lower = -0.05, upper = 0.05, sigma = kInf;
     bound_sigma(j, "geometry.joint_offsets", &lower, &upper, &sigma, true);
     if (!j["joints"]) throw Error(in.Where(j, "geometry.joint_offsets") + ": missing 'joints'");
-    for (const std::string& name : in.Names(j["joints"], "geometry.joint_offsets.joints")) {
+    for (const std::string& name : in.Strings(j["joints"], "geometry.joint_offsets.joints", true)) {
       const int i = model.FindJoint(name);
       if (i < 0)
         throw Error(in.Where(j["joints"], "geometry.joint_offsets.joints") + ": no joint '" + name +
@@ -364,11 +240,12 @@ std::vector<GeometryParameter> ReadGeometry(const Reader& in, const YAML::Node& 
       const YAML::Node m = list ? groups[gi] : groups;
       const std::string key =
           "geometry.marker_offsets" + (list ? "[" + std::to_string(gi) + "]" : std::string());
-      in.CheckKeys(m, key, {"markers", "bound", "sigma"});
+      in.Keys(m, key, {"markers", "bound", "sigma"});
       Setting setting{-0.05, 0.05, kInf};
       bound_sigma(m, key, &setting.lower, &setting.upper, &setting.sigma, true);
-      const std::vector<std::string> names =
-          m["markers"] ? in.Names(m["markers"], key + ".markers") : std::vector<std::string>{"all"};
+      const std::vector<std::string> names = m["markers"]
+                                                 ? in.Strings(m["markers"], key + ".markers", true)
+                                                 : std::vector<std::string>{"all"};
       if (names.size() == 1 && names[0] == "all") {
         for (int k = 0; k < markers.size(); ++k)
           if (!markers.markers[k].fixed) settings[k] = setting;
@@ -405,13 +282,13 @@ std::vector<GeometryParameter> ReadGeometry(const Reader& in, const YAML::Node& 
 
 Request ReadRequest(const CalibrateArgs& args) {
   if (args.common.config_path.empty()) throw Error("CONFIG: a config file is required");
-  const ConfigFile config = ConfigFile::Load(args.common.config_path);
-  const Reader in(config);
+  const Config config = Config::Load(args.common.config_path);
+  const Config& in = config;
   const YAML::Node root = config.root();
-  config.CheckKeys(root, "",
-                   {"project_root", "model", "marker_set", "add_markers", "marker_map", "lab_up",
-                    "static", "motion", "coordinate_tasks", "geometry", "robust_loss", "ik",
-                    "calibration_iterations", "upper_body_markers", "video"});
+  config.Keys(root, "",
+              {"project_root", "model", "marker_set", "add_markers", "marker_map", "lab_up",
+               "static", "motion", "coordinate_tasks", "geometry", "robust_loss", "ik",
+               "calibration_iterations", "upper_body_markers", "video"});
   Request r;
   for (const char* key : {"model", "marker_set", "motion"})
     if (!root[key]) throw Error(config.path() + ": missing key '" + std::string(key) + "'");
@@ -425,13 +302,13 @@ Request ReadRequest(const CalibrateArgs& args) {
     if (!add.IsSequence()) throw Error(in.Where(add, "add_markers") + ": expected a list");
     for (std::size_t i = 0; i < add.size(); ++i) {
       const std::string key = "add_markers[" + std::to_string(i) + "]";
-      in.CheckKeys(add[i], key, {"name", "link", "offset", "weight"});
+      in.Keys(add[i], key, {"name", "link", "offset", "weight"});
       if (!add[i]["name"] || !add[i]["link"] || !add[i]["offset"])
         throw Error(in.Where(add[i], key) + ": name, link and offset are required");
       Marker m;
       m.name = in.String(add[i]["name"], key + ".name");
       m.link = in.String(add[i]["link"], key + ".link");
-      m.offset = in.Numbers(add[i]["offset"], key + ".offset", 3);
+      m.offset = in.Numbers(add[i]["offset"], key + ".offset", 3, false);
       if (r.markers.Find(m.name) >= 0)
         throw Error(in.Where(add[i], key) + ": marker '" + m.name + "' already exists");
       if (r.model.FindLink(m.link) < 0)
@@ -474,7 +351,7 @@ Request ReadRequest(const CalibrateArgs& args) {
       if (it == names.end())
         throw Error(in.Where(entry.first, key) + ": no coordinate '" + name + "' in model " +
                     r.model.name() + " (names are <joint> or <joint>[k])");
-      in.CheckKeys(entry.second, key, {"value", "weight"});
+      in.Keys(entry.second, key, {"value", "weight"});
       CoordinateTask t;
       t.coordinate = static_cast<int>(it - names.begin());
       if (entry.second["value"]) t.value = in.Number(entry.second["value"], key + ".value");
@@ -490,7 +367,7 @@ Request ReadRequest(const CalibrateArgs& args) {
       throw Error(in.Where(root["robust_loss"], "robust_loss") + ": must be >= 0 [m]");
   }
   if (const YAML::Node ik = root["ik"]) {
-    in.CheckKeys(ik, "ik", {"threads", "chunk_frames", "max_iterations", "min_markers_per_body"});
+    in.Keys(ik, "ik", {"threads", "chunk_frames", "max_iterations", "min_markers_per_body"});
     if (ik["threads"]) r.ik.threads = in.Integer(ik["threads"], "ik.threads", 0);
     if (ik["chunk_frames"])
       r.ik.chunk_frames = in.Integer(ik["chunk_frames"], "ik.chunk_frames", 1);
@@ -505,14 +382,15 @@ Request ReadRequest(const CalibrateArgs& args) {
     r.calibration_iterations =
         in.Integer(root["calibration_iterations"], "calibration_iterations", 1);
   if (root["upper_body_markers"])
-    for (const std::string& name : in.Names(root["upper_body_markers"], "upper_body_markers")) {
+    for (const std::string& name :
+         in.Strings(root["upper_body_markers"], "upper_body_markers", true)) {
       if (r.markers.Find(name) < 0)
         throw Error(in.Where(root["upper_body_markers"], "upper_body_markers") + ": no marker '" +
                     name + "' in the marker set");
       r.upper_body.insert(name);
     }
   if (const YAML::Node v = root["video"]) {
-    in.CheckKeys(v, "video", {"every", "width", "height", "fps", "enabled"});
+    in.Keys(v, "video", {"every", "width", "height", "fps", "enabled"});
     if (v["every"]) r.video_every = in.Integer(v["every"], "video.every", 1);
     if (v["width"]) r.video_width = in.Integer(v["width"], "video.width", 64);
     if (v["height"]) r.video_height = in.Integer(v["height"], "video.height", 64);
@@ -568,7 +446,7 @@ double Mean(const std::vector<double>& v) {
 std::string Cell(double x) { return std::isfinite(x) ? FormatShortest(x) : std::string(); }
 
 void WriteVideo(const Request& r, const Model& model, const Skeleton& skeleton,
-                const SkeletonGeometry& geometry, const Trial& trial, const IkResult& ik,
+                const SkeletonGeometry& geometry, const MarkerTrial& trial, const IkResult& ik,
                 const fs::path& out) {
   Data data(model);
   SkeletonWorkspace ws(skeleton);
@@ -633,12 +511,11 @@ int Run(const CalibrateArgs& args) {
   if (!args.common.out_dir.empty()) PrepareOutputDirectory(args.common.out_dir, "--out");
   const Skeleton skeleton(r.model, r.markers);
   const int M = skeleton.num_markers();
-  const SkeletonGeometry nominal = SkeletonGeometry::Nominal(skeleton.num_links(), M);
 
   // Trials.
-  std::optional<Trial> static_trial;
+  std::optional<MarkerTrial> static_trial;
   if (r.static_trial) static_trial = LoadTrial(*r.static_trial, skeleton, r.marker_map, r.lab_up);
-  Trial motion = LoadTrial(r.motion, skeleton, r.marker_map, r.lab_up);
+  MarkerTrial motion = LoadTrial(r.motion, skeleton, r.marker_map, r.lab_up);
   if (args.max_frames > 0 && motion.time.size() > args.max_frames) {
     motion.time.conservativeResize(args.max_frames);
     motion.measured.conservativeResize(args.max_frames, Eigen::NoChange);
@@ -647,62 +524,27 @@ int Run(const CalibrateArgs& args) {
                       std::to_string(motion.matched) + " of " + std::to_string(M) + " markers in " +
                       r.motion.file.filename().string());
 
-  IkObjective base = IkObjective::FromModel(skeleton);
-  base.tasks = r.tasks;
-  base.robust_scale = r.robust_loss;
-  IkObjective motion_objective = base;
-  motion_objective.marker_weights = r.motion.weights;
-
-  // Calibration frames: sampled from the static trial and from the motion.
-  const auto t_calibration = std::chrono::steady_clock::now();
-  std::vector<VectorX> rows, weights;
-  if (static_trial) {
-    const int count = std::max(1, r.static_trial->calibration_frames);
-    for (int f : SampleRows(static_cast<int>(static_trial->time.size()), count)) {
-      rows.push_back(static_trial->measured.row(f).transpose());
-      weights.push_back(r.static_trial->weights);
-    }
+  CalibrateSubjectOptions options;
+  options.tasks = r.tasks;
+  options.parameters = r.parameters;
+  options.marker_noise = r.marker_noise;
+  options.robust_loss = r.robust_loss;
+  options.ik = r.ik;
+  options.calibration_iterations = r.calibration_iterations;
+  if (r.static_trial) {
+    options.static_frames = r.static_trial->calibration_frames;
+    options.static_weights = r.static_trial->weights;
   }
-  for (int f : SampleRows(static_cast<int>(motion.time.size()), r.motion.calibration_frames)) {
-    rows.push_back(motion.measured.row(f).transpose());
-    weights.push_back(r.motion.weights);
-  }
-  SkeletonGeometry geometry = nominal;
-  CalibrationResult calibration;
-  const bool calibrate = !rows.empty() && !r.parameters.empty();
-  if (calibrate) {
-    MatrixX measured(rows.size(), 3 * M), frame_weights(rows.size(), M),
-        q_start(rows.size(), skeleton.nv());
-    for (std::size_t k = 0; k < rows.size(); ++k) {
-      measured.row(k) = rows[k].transpose();
-      frame_weights.row(k) = weights[k].transpose();
-    }
-    // Start: each frame's inverse kinematics with the nominal geometry.
-    IkOptions start_options = r.ik;
-    start_options.chunk_frames = 1;
-    for (std::size_t k = 0; k < rows.size(); ++k) {
-      IkObjective obj = base;
-      obj.marker_weights = weights[k];
-      q_start.row(k) = SolveIkTrial(skeleton, nominal, obj, start_options, measured.row(k)).q;
-    }
-    CalibrationOptions options;
-    options.parameters = r.parameters;
-    options.objective = base;
-    options.frame_marker_weights = frame_weights;
-    options.marker_noise = r.marker_noise;
-    options.max_iterations = r.calibration_iterations;
-    options.threads = std::max(1, r.ik.threads);
-    calibration = Calibrate(skeleton, nominal, measured, q_start, options);
-    geometry = calibration.geometry;
-    Progress(kName, "calibrated " + std::to_string(r.parameters.size()) + " parameters on " +
-                        std::to_string(rows.size()) + " frames: " + calibration.report);
-  }
-  const double calibration_time = Seconds(t_calibration);
-
-  // Inverse kinematics of every motion frame with the calibrated geometry.
-  const auto t_ik = std::chrono::steady_clock::now();
-  const IkResult ik = SolveIkTrial(skeleton, geometry, motion_objective, r.ik, motion.measured);
-  const double ik_time = Seconds(t_ik);
+  options.motion_frames = r.motion.calibration_frames;
+  options.motion_weights = r.motion.weights;
+  options.progress = [](const std::string& line) { Progress(kName, line); };
+  const CalibrateSubjectResult result = CalibrateSubject(skeleton, static_trial, motion, options);
+  const SkeletonGeometry& geometry = result.geometry;
+  const CalibrationResult& calibration = result.calibration;
+  const bool calibrate = result.calibrated;
+  const IkResult& ik = result.ik;
+  const double calibration_time = result.calibration_seconds, ik_time = result.ik_seconds;
+  const VectorX& motion_weights = options.motion_weights;
   const int F = static_cast<int>(motion.time.size());
   const double fps = F / std::max(ik_time, 1e-9);
 
@@ -788,14 +630,14 @@ int Run(const CalibrateArgs& args) {
     s << "time,marker,error_m\n";
     for (int f = 0; f < F; ++f)
       for (int m = 0; m < M; ++m)
-        if (motion_objective.marker_weights[m] > 0.0)
+        if (motion_weights[m] > 0.0)
           s << FormatShortest(motion.time[f]) << "," << r.markers.markers[m].name << ","
             << Cell(ik.marker_error(f, m)) << "\n";
     WriteFileAtomically(out / "markers.csv", s.str());
     std::ostringstream t;
     t << "marker,rms_m,max_m,frames\n";
     for (int m = 0; m < M; ++m)
-      if (motion_objective.marker_weights[m] > 0.0)
+      if (motion_weights[m] > 0.0)
         t << r.markers.markers[m].name << "," << Cell(marker_rms[m]) << "," << Cell(marker_max[m])
           << "," << marker_frames[m] << "\n";
     WriteFileAtomically(out / "marker_summary.csv", t.str());
@@ -823,7 +665,7 @@ int Run(const CalibrateArgs& args) {
       json.Member("mean_complete_frame_rms_m", Mean(complete_rms));
       json.Member("mean_complete_frame_max_m", Mean(complete_max));
     }
-    json.Member("calibration_frames", static_cast<int>(rows.size()));
+    json.Member("calibration_frames", result.calibration_frames);
     json.Member("calibration_parameters", static_cast<int>(r.parameters.size()));
     json.Member("calibration_wall_time_s", calibration_time);
     json.Member("calibration_iterations", calibrate ? calibration.iterations : 0);
@@ -842,7 +684,7 @@ int Run(const CalibrateArgs& args) {
     json.Key("markers");
     json.BeginObject();
     for (int m = 0; m < M; ++m) {
-      if (motion_objective.marker_weights[m] <= 0.0) continue;
+      if (motion_weights[m] <= 0.0) continue;
       json.Key(r.markers.markers[m].name);
       json.BeginObject();
       json.Member("rms_m", marker_rms[m]);

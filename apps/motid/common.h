@@ -7,12 +7,11 @@
 
 #include <filesystem>
 #include <functional>
-#include <initializer_list>
 #include <string>
 #include <string_view>
 
-#include <yaml-cpp/yaml.h>
-
+#include "config.h"
+#include "motid/core/atomic_file.h"
 #include "motid/core/error.h"
 #include "motid/model/model.h"
 #include "motid/spatial/types.h"
@@ -28,8 +27,8 @@ inline constexpr int kExitFailure = 1;   ///< the computation or writing its res
 inline constexpr int kExitBadInput = 2;  ///< bad options, numbers, sizes, models or files
 
 // Bad input is reported by throwing motid::Error (the library's exception for invalid user input)
-// with a message that starts with the option, field or file at fault; any other exception counts
-// as a failed computation.
+// with a message that starts with the option, field or file at fault; a ComputationError (the
+// other tier of motid::Error) or any other exception counts as a failed computation.
 
 /// What a subcommand runs once the command line has been parsed; returns the exit code.
 using SubcommandAction = std::function<int()>;
@@ -67,61 +66,10 @@ VectorX ParseNumberList(std::string_view text, std::string_view what);
 /// Throws unless `values` has `expected` entries; the message states the expected size.
 void CheckSize(const VectorX& values, int expected, std::string_view what, std::string_view reason);
 
-/// A built-in model by name: "spherical5", "humanoid", "serialN" (N >= 1, e.g. serial7) or
-/// "random:N:SEED" (a random tree of N links from MakeRandomTree).
-Model MakeBuiltinModel(std::string_view spec, std::string_view what);
-
-/// A model from a URDF file (a path ending in .urdf) or a built-in model (MakeBuiltinModel).
-Model LoadModel(const std::string& spec, const std::string& what);
-
-/// The accepted model names, for help texts and error messages.
-inline constexpr std::string_view kModelSpecHelp = "spherical5, humanoid, serialN or random:N:SEED";
-
-// ---- config files ----
-
-/// A YAML config file. Lookups throw motid::Error naming the file, line and key path.
-class ConfigFile {
- public:
-  /// Reads and parses `path`; the top level must be a mapping (an empty file is an empty one).
-  static ConfigFile Load(const std::string& path);
-
-  const std::string& path() const { return path_; }
-  const YAML::Node& root() const { return root_; }
-
-  /// Rejects any key of mapping `node` (at `key_path`, "" for the top level) not in `allowed`.
-  void CheckKeys(const YAML::Node& node, std::string_view key_path,
-                 std::initializer_list<std::string_view> allowed) const;
-
-  /// "file:line: key_path" for messages about `node`.
-  std::string Where(const YAML::Node& node, std::string_view key_path) const;
-
-  /// The scalar at `key` of the top level as a string.
-  std::string GetString(std::string_view key) const;
-  /// The sequence of numbers at `key` of the top level.
-  VectorX GetNumberList(std::string_view key) const;
-  bool Has(std::string_view key) const;
-
- private:
-  ConfigFile(std::string path, YAML::Node root) : path_(std::move(path)), root_(std::move(root)) {}
-  YAML::Node Get(std::string_view key) const;
-
-  std::string path_;
-  YAML::Node root_;
-};
-
 // ---- results ----
 
 /// Creates `dir` (and its parents) if needed. Throws motid::Error if it exists as a non-directory.
 void PrepareOutputDirectory(const std::filesystem::path& dir, std::string_view what);
-
-/// Writes `contents` to `path` atomically: a temporary file in the same folder, flushed to disk,
-/// then renamed over `path`. Throws std::runtime_error on failure and leaves no temporary behind.
-void WriteFileAtomically(const std::filesystem::path& path, std::string_view contents);
-
-/// A file named in a config: relative paths are relative to `root` (the project root the config
-/// names), except that "../shared/..." is taken from $MOTID_SHARED when that is set, so that the
-/// shared datasets can live elsewhere. The result is lexically normal; it need not exist.
-std::filesystem::path ResolveConfigPath(const std::string& text, const std::filesystem::path& root);
 
 /// Shortest decimal text that reads back as exactly `x` ("nan", "inf" for non-finite values).
 std::string FormatShortest(double x);

@@ -10,6 +10,7 @@
 
 #include "motid/io/c3d.h"
 #include "motid/io/csv.h"
+#include "motid/io/marker_file.h"
 #include "motid/io/opensim_table.h"
 #include "motid/io/trc.h"
 #include "motid/io/units.h"
@@ -26,7 +27,7 @@ struct ConvertArgs {
 
 LengthUnit LengthUnitOrThrow(const std::string& text, const std::string& what) {
   const std::optional<LengthUnit> u = ParseLengthUnit(text);
-  if (!u) throw Error(what + ": '" + text + "' is not one of m, cm, mm");
+  if (!u) throw Config::EnumError(what, text, "m, cm, mm");
   return *u;
 }
 
@@ -97,14 +98,10 @@ int Run(const ConvertArgs& a) {
   if (*a.units_option) units = LengthUnitOrThrow(a.units, "--units");
   std::optional<AngleUnit> angles;
   if (*a.angles_option) {
-    if (a.angles == "deg")
-      angles = AngleUnit::kDegree;
-    else if (a.angles == "rad")
-      angles = AngleUnit::kRadian;
-    else
-      throw Error("--angles: '" + a.angles + "' is not one of deg, rad");
+    angles = Config::EnumFromText<AngleUnit>(
+        a.angles, "--angles", {{"deg", AngleUnit::kDegree}, {"rad", AngleUnit::kRadian}});
   }
-  const bool markers_in = in_ext == ".c3d" || in_ext == ".trc";
+  const bool markers_in = IsMarkerFile(a.in);
   const bool table_in = in_ext == ".mot" || in_ext == ".sto";
   if (!markers_in && !table_in && in_ext != ".csv")
     throw Error(a.in + ": unknown input format '" + in_ext + "' (c3d, trc, mot, sto, csv)");
@@ -115,12 +112,7 @@ int Run(const ConvertArgs& a) {
   // Markers: C3D or TRC in, TRC or CSV out; a CSV of <label>_x/_y/_z columns to TRC.
   if (markers_in || (in_ext == ".csv" && out_ext == ".trc")) {
     MarkerTrajectories m;
-    if (in_ext == ".c3d")
-      m = ReadC3d(a.in).markers;
-    else if (in_ext == ".trc")
-      m = ReadTrc(a.in);
-    else
-      m = MarkersFromTable(ReadCsv(a.in), a.in);
+    m = markers_in ? ReadMarkerFile(a.in) : MarkersFromTable(ReadCsv(a.in), a.in);
     const LengthUnit unit = units.value_or(m.source_units);
     if (out_ext == ".trc") {
       TrcWriteOptions o;

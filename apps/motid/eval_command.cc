@@ -204,18 +204,17 @@ struct EvalArgs {
   CLI::Option* format_option = nullptr;
 };
 
-EvalFormat ParseFormat(std::string_view text, std::string_view what) {
-  if (text == "table") return EvalFormat::kTable;
-  if (text == "json") return EvalFormat::kJson;
-  throw Error(std::string(what) + ": '" + std::string(text) + "' is not one of table, json");
+EvalFormat ParseFormat(const std::string& text, const std::string& what) {
+  return Config::EnumFromText<EvalFormat>(
+      text, what, {{"table", EvalFormat::kTable}, {"json", EvalFormat::kJson}});
 }
 
 /// Merges the config file and the command line (which wins) into a validated request.
 EvalRequest ResolveRequest(const EvalArgs& args) {
-  std::optional<ConfigFile> config;
+  std::optional<Config> config;
   if (!args.common.config_path.empty()) {
-    config = ConfigFile::Load(args.common.config_path);
-    config->CheckKeys(config->root(), "", {"model", "q", "qd", "qdd", "format"});
+    config = Config::Load(args.common.config_path);
+    config->Keys(config->root(), "", {"model", "q", "qd", "qdd", "format"});
   }
   const auto where = [&](std::string_view key) {
     return config->Where(config->root()[std::string(key)], key);

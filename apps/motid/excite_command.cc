@@ -24,8 +24,10 @@
 #include "motid/excite/design.h"
 #include "motid/ident/base_parameters.h"
 #include "motid/io/csv.h"
+#include "motid/model/coordinate_names.h"
 #include "motid/model/urdf.h"
 #include "motid/viz/plot.h"
+#include "parameters_config.h"
 #include "version.h"
 
 namespace motid::app {
@@ -44,78 +46,6 @@ struct ExciteArgs {
 };
 
 // ---- typed reading of config nodes, every error naming file, line and key path ----
-
-class Reader {
- public:
-  Reader(const ConfigFile& config, fs::path root) : config_(config), root_(std::move(root)) {}
-  const ConfigFile& config() const { return config_; }
-  std::string Where(const YAML::Node& node, const std::string& key) const {
-    return config_.Where(node, key);
-  }
-  void Keys(const YAML::Node& node, const std::string& key,
-            std::initializer_list<std::string_view> allowed) const {
-    if (!node.IsMap()) throw Error(Where(node, key) + ": expected a mapping of keys");
-    config_.CheckKeys(node, key, allowed);
-  }
-  std::string String(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsScalar()) throw Error(Where(node, key) + ": expected a single value");
-    return node.Scalar();
-  }
-  double Number(const YAML::Node& node, const std::string& key) const {
-    return ParseNumber(String(node, key), Where(node, key));
-  }
-  double Positive(const YAML::Node& node, const std::string& key) const {
-    const double x = Number(node, key);
-    if (!(x > 0.0)) throw Error(Where(node, key) + ": must be > 0, got " + FormatShortest(x));
-    return x;
-  }
-  double NonNegative(const YAML::Node& node, const std::string& key) const {
-    const double x = Number(node, key);
-    if (!(x >= 0.0)) throw Error(Where(node, key) + ": must be >= 0, got " + FormatShortest(x));
-    return x;
-  }
-  int Integer(const YAML::Node& node, const std::string& key, int min) const {
-    const double x = Number(node, key);
-    if (x != std::floor(x) || x < min || x > 1e9)
-      throw Error(Where(node, key) + ": expected an integer >= " + std::to_string(min) + ", got " +
-                  String(node, key));
-    return static_cast<int>(x);
-  }
-  bool Bool(const YAML::Node& node, const std::string& key) const {
-    const std::string s = String(node, key);
-    if (s == "true" || s == "yes") return true;
-    if (s == "false" || s == "no") return false;
-    throw Error(Where(node, key) + ": expected true or false, got '" + s + "'");
-  }
-  /// A list of `size` numbers (a single number is broadcast); "inf" and "-inf" are allowed.
-  VectorX Numbers(const YAML::Node& node, const std::string& key, int size) const {
-    const auto one = [&](const YAML::Node& n, const std::string& k) {
-      const std::string s = String(n, k);
-      if (s == "inf" || s == ".inf") return kInf;
-      if (s == "-inf" || s == "-.inf") return -kInf;
-      return ParseNumber(s, Where(n, k));
-    };
-    if (node.IsScalar()) return VectorX::Constant(size, one(node, key));
-    if (!node.IsSequence())
-      throw Error(Where(node, key) + ": expected a list of numbers, e.g. [0.1, 0.2]");
-    if (static_cast<int>(node.size()) != size)
-      throw Error(Where(node, key) + ": expected " + std::to_string(size) + " numbers, got " +
-                  std::to_string(node.size()));
-    VectorX v(size);
-    for (int i = 0; i < size; ++i)
-      v[i] = one(node[static_cast<std::size_t>(i)], key + "[" + std::to_string(i) + "]");
-    return v;
-  }
-  fs::path Path(const YAML::Node& node, const std::string& key) const {
-    const fs::path p = ResolveConfigPath(String(node, key), root_);
-    if (!fs::exists(p)) throw Error(Where(node, key) + ": no such file " + p.string());
-    return p;
-  }
-
- private:
-  const ConfigFile& config_;
-  fs::path root_;
-};
 
 // ---- the request ----
 
@@ -145,70 +75,16 @@ struct ExciteRequest {
   std::string out_dir;
 };
 
-std::vector<std::string> CoordinateNames(const Model& model) {
-  std::vector<std::string> names;
-  for (const Link& l : model.links())
-    for (int k = 0; k < l.nv; ++k)
-      names.push_back(l.nv == 1 ? l.joint_name : l.joint_name + "[" + std::to_string(k) + "]");
-  return names;
-}
-
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path.string() + ": cannot read the URDF");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// The URDF reader needs a positive definite inertia tensor; a point mass (all three diagonal
-// entries zero) gets 1e-9 kg m^2 on the diagonal, far below any torque it could cause.
-std::string PointMassInertias(std::string xml) {
-  static const std::regex tag(R"(<inertia\s[^>]*>)");
-  static const std::regex diag(R"###((i(xx|yy|zz))\s*=\s*"([^"]*)")###");
-  std::string out;
-  auto begin = std::sregex_iterator(xml.begin(), xml.end(), tag);
-  std::size_t last = 0;
-  for (auto it = begin; it != std::sregex_iterator(); ++it) {
-    std::string t = it->str();
-    bool all_zero = true;
-    int found = 0;
-    for (auto d = std::sregex_iterator(t.begin(), t.end(), diag); d != std::sregex_iterator();
-         ++d, ++found)
-      all_zero = all_zero && std::strtod((*d)[3].str().c_str(), nullptr) == 0.0;
-    if (found == 3 && all_zero) t = std::regex_replace(t, diag, "$1=\"1e-9\"");
-    out += xml.substr(last, static_cast<std::size_t>(it->position()) - last) + t;
-    last = static_cast<std::size_t>(it->position() + it->length());
-  }
-  return out + xml.substr(last);
-}
-
-Model ReadModel(const Reader& r, const YAML::Node& root) {
-  const YAML::Node m = root["model"];
-  const std::string spec = r.String(m, "model");
-  if (spec.size() <= 5 || spec.compare(spec.size() - 5, 5, ".urdf") != 0)
-    return MakeBuiltinModel(spec, r.Where(m, "model"));
-  const fs::path path = r.Path(m, "model");
-  bool point_masses = false;
-  if (const YAML::Node z = root["urdf_zero_inertia"]) {
-    const std::string v = r.String(z, "urdf_zero_inertia");
-    if (v != "reject" && v != "point_mass")
-      throw Error(r.Where(z, "urdf_zero_inertia") + ": '" + v +
-                  "' is not one of reject, point_mass");
-    point_masses = v == "point_mass";
-  }
-  UrdfOptions options;
+Model ReadModel(const Config& r, const YAML::Node& root) {
+  ModelLoadOptions options;
   options.read_geometry = false;
-  try {
-    std::string xml = ReadText(path);
-    if (point_masses) xml = PointMassInertias(xml);
-    return ParseUrdf(xml, path.string(), options);
-  } catch (const Error& e) {
-    throw Error(r.Where(m, "model") + ": " + e.what());
-  }
+  if (const YAML::Node z = root["urdf_zero_inertia"])
+    options.zero_inertia_as_point_mass =
+        r.Enum<bool>(z, "urdf_zero_inertia", {{"reject", false}, {"point_mass", true}});
+  return r.LoadModelAt(root["model"], "model", options);
 }
 
-LinkPoint ReadPoint(const Reader& r, const Model& model, const YAML::Node& node,
+LinkPoint ReadPoint(const Config& r, const Model& model, const YAML::Node& node,
                     const std::string& key, const char* link_key, const char* offset_key) {
   if (!node[link_key]) throw Error(r.Where(node, key) + ": needs '" + link_key + "'");
   const std::string name = r.String(node[link_key], key + "." + link_key);
@@ -216,28 +92,25 @@ LinkPoint ReadPoint(const Reader& r, const Model& model, const YAML::Node& node,
   p.link = model.FindLink(name);
   if (p.link < 0)
     throw Error(r.Where(node[link_key], key + "." + link_key) + ": no link '" + name + "'");
-  if (node[offset_key]) p.offset = r.Numbers(node[offset_key], key + "." + offset_key, 3);
+  if (node[offset_key])
+    p.offset = r.Numbers(node[offset_key], key + "." + offset_key, 3, true, true);
   return p;
 }
 
-void ParseTrajectory(const Reader& r, const YAML::Node& node, ExciteRequest* req) {
+void ParseTrajectory(const Config& r, const YAML::Node& node, ExciteRequest* req) {
   r.Keys(node, "trajectory",
          {"kind", "duration", "start_position", "harmonics", "base_frequency_hz", "degree",
           "spacing"});
   const int nv = req->model.nv();
   if (node["kind"]) {
-    const std::string k = r.String(node["kind"], "trajectory.kind");
-    if (k == "fourier")
-      req->kind = TrajectoryKind::kFourier;
-    else if (k == "bspline")
-      req->kind = TrajectoryKind::kBSpline;
-    else
-      throw Error(r.Where(node["kind"], "trajectory.kind") + ": '" + k +
-                  "' is not one of fourier, bspline");
+    req->kind = r.Enum<TrajectoryKind>(
+        node["kind"], "trajectory.kind",
+        {{"fourier", TrajectoryKind::kFourier}, {"bspline", TrajectoryKind::kBSpline}});
   }
   if (node["duration"]) req->duration = r.Positive(node["duration"], "trajectory.duration");
   if (node["start_position"])
-    req->start_position = r.Numbers(node["start_position"], "trajectory.start_position", nv);
+    req->start_position =
+        r.Numbers(node["start_position"], "trajectory.start_position", nv, true, true);
   if (node["harmonics"]) req->harmonics = r.Integer(node["harmonics"], "trajectory.harmonics", 1);
   if (node["base_frequency_hz"])
     req->base_frequency_hz = r.Positive(node["base_frequency_hz"], "trajectory.base_frequency_hz");
@@ -245,19 +118,19 @@ void ParseTrajectory(const Reader& r, const YAML::Node& node, ExciteRequest* req
   if (node["spacing"]) req->spacing = r.Positive(node["spacing"], "trajectory.spacing");
 }
 
-void ParseLimits(const Reader& r, const YAML::Node& node, ExciteRequest* req) {
+void ParseLimits(const Config& r, const YAML::Node& node, ExciteRequest* req) {
   r.Keys(node, "limits",
          {"q_lower", "q_upper", "qd_max", "qdd_max", "tau_max", "position_margin", "workspace",
           "distances"});
   const int nv = req->model.nv();
-  if (node["q_lower"]) req->q_lower = r.Numbers(node["q_lower"], "limits.q_lower", nv);
-  if (node["q_upper"]) req->q_upper = r.Numbers(node["q_upper"], "limits.q_upper", nv);
+  if (node["q_lower"]) req->q_lower = r.Numbers(node["q_lower"], "limits.q_lower", nv, true, true);
+  if (node["q_upper"]) req->q_upper = r.Numbers(node["q_upper"], "limits.q_upper", nv, true, true);
   const std::pair<const char*, VectorX*> maxima[] = {
       {"qd_max", &req->qd_max}, {"qdd_max", &req->qdd_max}, {"tau_max", &req->tau_max}};
   for (const auto& [k, target] : maxima) {
     if (!node[k]) continue;
     const std::string key = std::string("limits.") + k;
-    *target = r.Numbers(node[k], key, nv);
+    *target = r.Numbers(node[k], key, nv, true, true);
     if (!(target->array() > 0.0).all())
       throw Error(r.Where(node[k], key) + ": every entry must be > 0");
   }
@@ -273,10 +146,10 @@ void ParseLimits(const Reader& r, const YAML::Node& node, ExciteRequest* req) {
       t.quantity = Quantity::kPointPosition;
       t.kind = TermKind::kBounds;
       t.point = ReadPoint(r, req->model, w[i], key, "link", "offset");
-      t.lower =
-          w[i]["lower"] ? r.Numbers(w[i]["lower"], key + ".lower", 3) : VectorX::Constant(3, -kInf);
-      t.upper =
-          w[i]["upper"] ? r.Numbers(w[i]["upper"], key + ".upper", 3) : VectorX::Constant(3, kInf);
+      t.lower = w[i]["lower"] ? r.Numbers(w[i]["lower"], key + ".lower", 3, true, true)
+                              : VectorX::Constant(3, -kInf);
+      t.upper = w[i]["upper"] ? r.Numbers(w[i]["upper"], key + ".upper", 3, true, true)
+                              : VectorX::Constant(3, kInf);
       req->extra_terms.push_back(t);
     }
   }
@@ -302,18 +175,12 @@ void ParseLimits(const Reader& r, const YAML::Node& node, ExciteRequest* req) {
 ExciteRequest ResolveRequest(const ExciteArgs& args) {
   if (args.common.config_path.empty())
     throw Error("CONFIG: motid excite needs a config file (see docs/excitation.md)");
-  const ConfigFile config = ConfigFile::Load(args.common.config_path);
+  const Config config = Config::Load(args.common.config_path);
   const YAML::Node& root = config.root();
-  config.CheckKeys(root, "",
-                   {"project_root", "model", "urdf_zero_inertia", "parameters", "trajectory",
-                    "limits", "criterion", "solver", "output"});
-  fs::path base_dir = fs::absolute(args.common.config_path).parent_path();
-  if (const YAML::Node pr = root["project_root"]) {
-    if (!pr.IsScalar())
-      throw Error(config.Where(pr, "project_root") + ": expected a folder, relative to the config");
-    base_dir = (base_dir / pr.Scalar()).lexically_normal();
-  }
-  const Reader r(config, base_dir);
+  config.Keys(root, "",
+              {"project_root", "model", "urdf_zero_inertia", "parameters", "trajectory", "limits",
+               "criterion", "solver", "output"});
+  const Config& r = config;
   ExciteRequest req;
   req.config_path = args.common.config_path;
   if (!root["model"]) throw Error(config.path() + ": missing key 'model'");
@@ -325,32 +192,7 @@ ExciteRequest ResolveRequest(const ExciteArgs& args) {
       throw Error(r.Where(root["model"], "model") + ": joint '" + l.joint_name +
                   "' has several coordinates; excitation design needs 1-DOF joints");
 
-  if (const YAML::Node p = root["parameters"]) {
-    r.Keys(p, "parameters", {"friction", "rotor_inertia", "coulomb_velocity"});
-    if (const YAML::Node f = p["friction"]) {
-      if (!f.IsSequence())
-        throw Error(r.Where(f, "parameters.friction") +
-                    ": expected a list of viscous, coulomb, "
-                    "offset");
-      for (std::size_t i = 0; i < f.size(); ++i) {
-        const std::string k = "parameters.friction[" + std::to_string(i) + "]";
-        const std::string v = r.String(f[i], k);
-        if (v == "viscous")
-          req.regressor.viscous_friction = true;
-        else if (v == "coulomb")
-          req.regressor.coulomb_friction = true;
-        else if (v == "offset")
-          req.regressor.friction_offset = true;
-        else
-          throw Error(r.Where(f[i], k) + ": '" + v + "' is not one of viscous, coulomb, offset");
-      }
-    }
-    if (p["rotor_inertia"])
-      req.regressor.rotor_inertia = r.Bool(p["rotor_inertia"], "parameters.rotor_inertia");
-    if (p["coulomb_velocity"])
-      req.regressor.coulomb_velocity =
-          r.Positive(p["coulomb_velocity"], "parameters.coulomb_velocity");
-  }
+  if (const YAML::Node p = root["parameters"]) ReadRegressorParameters(r, p, &req.regressor);
 
   // Limits: the URDF's, then the config's.
   req.q_lower = VectorX::Constant(nv, -kInf);
@@ -395,10 +237,11 @@ ExciteRequest ResolveRequest(const ExciteArgs& args) {
   if (const YAML::Node c = root["criterion"]) {
     r.Keys(c, "criterion", {"kind", "combined_weight", "rate_hz"});
     if (c["kind"]) {
-      const std::string k = r.String(c["kind"], "criterion.kind");
-      if (!ParseCriterion(k, &req.criterion.criterion))
-        throw Error(r.Where(c["kind"], "criterion.kind") + ": '" + k +
-                    "' is not one of condition_number, log_determinant, combined");
+      req.criterion.criterion =
+          r.Enum<ExcitationCriterion>(c["kind"], "criterion.kind",
+                                      {{"condition_number", ExcitationCriterion::kConditionNumber},
+                                       {"log_determinant", ExcitationCriterion::kLogDeterminant},
+                                       {"combined", ExcitationCriterion::kCombined}});
     }
     if (c["combined_weight"])
       req.criterion.combined_weight =

@@ -21,8 +21,10 @@
 #include "motid/ident/estimation.h"
 #include "motid/ident/signal.h"
 #include "motid/io/csv.h"
+#include "motid/model/coordinate_names.h"
 #include "motid/model/urdf.h"
 #include "motid/viz/plot.h"
+#include "parameters_config.h"
 #include "version.h"
 
 namespace motid::app {
@@ -32,12 +34,6 @@ namespace fs = std::filesystem;
 constexpr std::string_view kName = "identify";
 
 // ---- reading the logs ----
-
-/// Samples of one run, joint-side after the transmission, one row per sample.
-struct Signals {
-  VectorX t;
-  MatrixX q, qd, tau;  // qd may be empty
-};
 
 std::string ReadText(const fs::path& path, const std::string& what) {
   std::ifstream in(path, std::ios::binary);
@@ -128,17 +124,9 @@ MatrixX ReadStacked(const fs::path& path, int per_sample, const std::string& wha
   return out;
 }
 
-std::vector<std::string> JointNames(const Model& model) {
-  std::vector<std::string> names;
-  for (const Link& l : model.links())
-    for (int k = 0; k < l.nv; ++k)
-      names.push_back(l.nv == 1 ? l.joint_name : l.joint_name + "[" + std::to_string(k) + "]");
-  return names;
-}
-
-Signals ReadCsvSignals(const fs::path& path, const Model& model) {
+JointLogs ReadCsvSignals(const fs::path& path, const Model& model) {
   const TimeTable table = ReadCsv(path);
-  const std::vector<std::string> joints = JointNames(model);
+  const std::vector<std::string> joints = CoordinateNames(model);
   const int nv = model.nv();
   std::vector<int> q(nv, -1), qd(nv, -1), tau(nv, -1);
   for (int c = 0; c < table.num_columns(); ++c) {
@@ -165,7 +153,7 @@ Signals ReadCsvSignals(const fs::path& path, const Model& model) {
   }
   const bool has_qd = std::find(qd.begin(), qd.end(), -1) == qd.end();
   const int n = table.num_rows();
-  Signals s{table.time, MatrixX(n, nv), has_qd ? MatrixX(n, nv) : MatrixX(), MatrixX(n, nv)};
+  JointLogs s{table.time, MatrixX(n, nv), has_qd ? MatrixX(n, nv) : MatrixX(), MatrixX(n, nv)};
   for (int r = 0; r < n; ++r) {
     if (!std::isfinite(table.time[r]))
       throw Error(path.string() + ": data row " + std::to_string(r + 1) + ": time is missing");
@@ -186,14 +174,14 @@ Signals ReadCsvSignals(const fs::path& path, const Model& model) {
   return s;
 }
 
-Signals ReadSignals(const IdentifyData& d, const Model& model) {
+JointLogs ReadSignals(const IdentifyData& d, const Model& model) {
   if (d.layout == IdentifyData::Layout::kCsv) return ReadCsvSignals(d.csv, model);
   const int nv = model.nv();
   const auto read = [&](const fs::path& p, const std::string& what) {
     return d.layout == IdentifyData::Layout::kTables ? ReadNumberTable(p, nv, what)
                                                      : ReadStacked(p, nv, what);
   };
-  Signals s;
+  JointLogs s;
   s.q = read(d.q, "joint positions");
   s.tau = read(d.tau, "torques");
   if (!d.qd.empty()) s.qd = read(d.qd, "joint velocities");
@@ -214,208 +202,7 @@ Signals ReadSignals(const IdentifyData& d, const Model& model) {
   return s;
 }
 
-// ---- processing ----
-
-struct Processed {
-  VectorX t;
-  MatrixX q, qd, qdd, tau;
-  double rate_hz = 0.0;
-  int raw_samples = 0;
-};
-
-Processed Process(Signals s, const IdentifyRequest& request, const std::string& what) {
-  const IdentifyProcessing& p = request.processing;
-  Processed out;
-  out.raw_samples = static_cast<int>(s.t.size());
-  if (s.t.size() < 3) throw Error(what + ": too short: " + std::to_string(s.t.size()) + " samples");
-  for (Eigen::Index i = 1; i < s.t.size(); ++i)
-    if (!(s.t[i] > s.t[i - 1]))
-      throw Error(what + ": time does not increase at sample " + std::to_string(i + 1) + " (" +
-                  std::to_string(s.t[i]) + " s after " + std::to_string(s.t[i - 1]) + " s)");
-  if (request.transmission.enabled) {
-    // Rows are samples: q = R^-1 q_motor, tau = R^T tau_motor.
-    const MatrixX Rinv = request.transmission.R.inverse();
-    s.q = s.q * Rinv.transpose();
-    s.q.rowwise() += request.transmission.offsets.transpose();
-    if (s.qd.size() > 0) s.qd = s.qd * Rinv.transpose();
-    s.tau = s.tau * request.transmission.R;
-  }
-  // Irregular or requested rate: linear resampling onto a uniform grid.
-  const Eigen::Index n0 = s.t.size();
-  const VectorX dt = s.t.tail(n0 - 1) - s.t.head(n0 - 1);
-  const double mean_dt = (s.t[n0 - 1] - s.t[0]) / static_cast<double>(n0 - 1);
-  if (p.resample_hz > 0.0 || dt.maxCoeff() > 1.01 * dt.minCoeff()) {
-    const double rate = p.resample_hz > 0.0 ? p.resample_hz : 1.0 / mean_dt;
-    VectorX t;
-    MatrixX all(n0, 3 * s.q.cols());
-    all << s.q, s.tau, (s.qd.size() > 0 ? s.qd : MatrixX::Zero(n0, s.q.cols()));
-    const MatrixX r = ResampleUniform(s.t, all, rate, &t);
-    const Eigen::Index nv = s.q.cols();
-    s.q = r.leftCols(nv);
-    s.tau = r.middleCols(nv, nv);
-    if (s.qd.size() > 0) s.qd = r.rightCols(nv);
-    s.t = t;
-  }
-  if (p.time_begin || p.time_end) {
-    Eigen::Index a = 0, b = s.t.size();
-    while (a < b && p.time_begin && s.t[a] < *p.time_begin) ++a;
-    while (b > a && p.time_end && s.t[b - 1] > *p.time_end) --b;
-    if (b - a < 3) throw Error(what + ": fewer than 3 samples in the time range");
-    s.t = s.t.segment(a, b - a).eval();
-    s.q = s.q.middleRows(a, b - a).eval();
-    s.tau = s.tau.middleRows(a, b - a).eval();
-    if (s.qd.size() > 0) s.qd = s.qd.middleRows(a, b - a).eval();
-  }
-  const Eigen::Index n = s.t.size();
-  out.rate_hz = static_cast<double>(n - 1) / (s.t[n - 1] - s.t[0]);
-  if (p.lowpass_hz > 0.0) {
-    const auto sections = DesignButterworthLowPass(p.filter_order, p.lowpass_hz, out.rate_hz);
-    s.q = FilterZeroPhase(sections, s.q);
-    if (p.filter_torques) s.tau = FilterZeroPhase(sections, s.tau);
-    if (s.qd.size() > 0) s.qd = FilterZeroPhase(sections, s.qd);
-  }
-  if (s.qd.size() == 0) s.qd = Differentiate(s.t, s.q);
-  MatrixX qdd = Differentiate(s.t, s.qd);
-  if (2 * p.trim + 1 >= n)
-    throw Error(what + ": too short: trimming " + std::to_string(p.trim) +
-                " samples at each end of " + std::to_string(n) + " leaves nothing");
-  const auto finish = [&](const MatrixX& x) {
-    return Decimate(Trim(x, p.trim, p.trim), p.decimate);
-  };
-  MatrixX t = s.t;
-  out.t = finish(t).col(0);
-  out.q = finish(s.q);
-  out.qd = finish(s.qd);
-  out.qdd = finish(qdd);
-  out.tau = finish(s.tau);
-  out.rate_hz /= p.decimate;
-  return out;
-}
-
-Processed Rows(const Processed& p, Eigen::Index begin, Eigen::Index count) {
-  Processed out;
-  out.t = p.t.segment(begin, count);
-  out.q = p.q.middleRows(begin, count);
-  out.qd = p.qd.middleRows(begin, count);
-  out.qdd = p.qdd.middleRows(begin, count);
-  out.tau = p.tau.middleRows(begin, count);
-  out.rate_hz = p.rate_hz;
-  out.raw_samples = p.raw_samples;
-  return out;
-}
-
-/// A friction or rotor-inertia column of a motor that drives several joints.
-struct MotorTerm {
-  std::string name;
-  JointTermKind kind;
-  VectorX velocity_map;  ///< u = velocity_map . qd (the motor's velocity in joint units)
-  VectorX torque_map;    ///< the column is torque_map * term(u)
-};
-
-std::vector<MotorTerm> MotorTerms(const IdentifyRequest& request) {
-  std::vector<MotorTerm> terms;
-  const IdentifyTransmission& tr = request.transmission;
-  if (!tr.enabled || !tr.motor_terms) return terms;
-  const RegressorOptions& o = request.regressor;
-  for (Eigen::Index k = 0; k < tr.R.rows(); ++k) {
-    if ((tr.R.row(k).array() != 0.0).count() < 2) continue;
-    const double rkk = tr.R(k, k);
-    const VectorX velocity = tr.R.row(k).transpose() / rkk;
-    const std::string motor = "motor" + std::to_string(k + 1);
-    if (o.viscous_friction)
-      terms.push_back({motor + ".fv", JointTermKind::kViscous, velocity, velocity});
-    if (o.coulomb_friction)
-      terms.push_back({motor + ".fc", JointTermKind::kCoulomb, velocity, velocity});
-    if (o.rotor_inertia)
-      terms.push_back({motor + ".Ia", JointTermKind::kRotorInertia, velocity, velocity});
-  }
-  return terms;
-}
-
-void MotorColumns(const std::vector<MotorTerm>& terms, double eps, const VectorX& qd,
-                  const VectorX& qdd, Eigen::Ref<MatrixX> block) {
-  for (std::size_t c = 0; c < terms.size(); ++c) {
-    const MotorTerm& t = terms[c];
-    double value = 0.0;
-    switch (t.kind) {
-      case JointTermKind::kViscous:
-        value = t.velocity_map.dot(qd);
-        break;
-      case JointTermKind::kCoulomb:
-        value = std::tanh(t.velocity_map.dot(qd) / eps);
-        break;
-      case JointTermKind::kRotorInertia:
-        value = t.velocity_map.dot(qdd);
-        break;
-      case JointTermKind::kOffset:
-        value = 1.0;
-        break;
-    }
-    block.col(static_cast<Eigen::Index>(c)) = t.torque_map * value;
-  }
-}
-
-/// The standard regressor (with the motor terms last) stacked sample-major, and the torques in
-/// the same order.
-void Stack(const Model& model, const RegressorOptions& options, const std::vector<MotorTerm>& motor,
-           const Processed& d, MatrixX* W, VectorX* tau) {
-  const int nv = model.nv();
-  const Eigen::Index n = d.t.size();
-  RegressorData rd(model, options);
-  const int p = rd.num_columns();
-  const int m = static_cast<int>(motor.size());
-  W->resize(n * nv, p + m);
-  tau->resize(n * nv);
-  for (Eigen::Index k = 0; k < n; ++k) {
-    const VectorX q = d.q.row(k).transpose(), qd = d.qd.row(k).transpose(),
-                  qdd = d.qdd.row(k).transpose();
-    W->block(k * nv, 0, nv, p) = ComputeRegressor(model, q, qd, qdd, &rd);
-    MotorColumns(motor, options.coulomb_velocity, qd, qdd, W->block(k * nv, p, nv, m));
-    tau->segment(k * nv, nv) = d.tau.row(k).transpose();
-  }
-}
-
-/// Base parameters of the model's regressor with the motor terms, from random states.
-BaseParameters ModelBaseParameters(const Model& model, const RegressorOptions& options,
-                                   const std::vector<MotorTerm>& motor) {
-  const int nv = model.nv();
-  const int p = NumRegressorColumns(model, options);
-  const int m = static_cast<int>(motor.size());
-  const int samples = std::max(50, 3 * (p + m) / std::max(nv, 1) + 10);
-  RegressorData rd(model, options);
-  MatrixX W(static_cast<Eigen::Index>(samples) * nv, p + m);
-  VectorX q, qd, qdd;
-  for (int s = 0; s < samples; ++s) {
-    RandomIdentificationState(model, 7919u + static_cast<std::uint64_t>(s), &q, &qd, &qdd);
-    W.block(static_cast<Eigen::Index>(s) * nv, 0, nv, p) = ComputeRegressor(model, q, qd, qdd, &rd);
-    MotorColumns(motor, options.coulomb_velocity, qd, qdd,
-                 W.block(static_cast<Eigen::Index>(s) * nv, p, nv, m));
-  }
-  std::vector<std::string> names = RegressorColumnNames(model, options);
-  std::vector<int> order = PreferredPivotOrder(model, options);
-  for (int c = 0; c < m; ++c) {
-    names.push_back(motor[c].name);
-    order.push_back(p + c);
-  }
-  return ComputeBaseParameters(W, names, order);
-}
-
 // ---- results ----
-
-struct Fit {
-  VectorX predicted;  // sample-major
-  VectorX rms_residual;
-  double relative_error = 0.0;
-};
-
-Fit Evaluate(const VectorX& predicted, const VectorX& measured, int nv) {
-  Fit f;
-  f.predicted = predicted;
-  const VectorX r = measured - predicted;
-  f.rms_residual = RmsPerChannel(r, nv);
-  f.relative_error = measured.norm() > 0.0 ? r.norm() / measured.norm() : r.norm();
-  return f;
-}
 
 std::string Csv(double x) { return FormatShortest(x); }
 
@@ -425,7 +212,7 @@ std::string Quote(const std::string& s) {
   return out + "\"";
 }
 
-void WriteTorquePlot(const fs::path& path, const std::string& title, const Processed& d,
+void WriteTorquePlot(const fs::path& path, const std::string& title, const ProcessedLogs& d,
                      const VectorX& predicted, const std::vector<std::string>& joints) {
   const int nv = static_cast<int>(joints.size());
   std::vector<PlotPanel> panels;
@@ -461,101 +248,39 @@ void WriteTorquePlot(const fs::path& path, const std::string& title, const Proce
 int RunIdentify(const IdentifyRequest& request, std::ostream& out) {
   const Model& model = request.model;
   const int nv = model.nv();
-  const std::vector<std::string> joints = JointNames(model);
-  Processed all = Process(ReadSignals(request.data, model), request, "data");
-  Processed train = all, valid;
-  bool has_validation = false;
-  if (request.validation) {
-    valid = Process(ReadSignals(*request.validation, model), request, "validation data");
-    has_validation = true;
-  } else if (request.validation_fraction > 0.0) {
-    const Eigen::Index n = all.t.size();
-    const Eigen::Index nval =
-        static_cast<Eigen::Index>(std::floor(request.validation_fraction * n));
-    if (nval < 1 || n - nval < 3)
-      throw Error("validation_fraction: " + std::to_string(request.validation_fraction) + " of " +
-                  std::to_string(n) + " samples leaves no validation or training part");
-    train = Rows(all, 0, n - nval);
-    valid = Rows(all, n - nval, nval);
-    has_validation = true;
-  }
-
-  const RegressorOptions& options = request.regressor;
-  const std::vector<MotorTerm> motor = MotorTerms(request);
-  const int p = NumRegressorColumns(model, options) + static_cast<int>(motor.size());
-  const BaseParameters base = ModelBaseParameters(model, options, motor);
-  const int r = base.rank();
-  if (static_cast<Eigen::Index>(train.t.size()) * nv <= r)
-    throw Error("data: too short: " + std::to_string(train.t.size()) + " samples of " +
-                std::to_string(nv) + " joints for " + std::to_string(r) + " base parameters");
-  MatrixX W;
-  VectorX tau;
-  Stack(model, options, motor, train, &W, &tau);
-  const MatrixX Wb = base.BaseRegressor(W);
-  const LeastSquaresResult ls =
-      SolveLeastSquares(Wb, tau, nv, {.weighted = request.method != IdentifyMethod::kOls});
-  // Progress starts once the data are known to be good, so that bad input gives one line.
-  Progress(
-      kName,
-      "model " + request.model_path.string() + " (" + std::to_string(model.num_links()) +
-          " links, nv = " + std::to_string(nv) + "): " + std::to_string(train.t.size()) +
-          " training samples at " + FormatShortest(train.rate_hz) + " Hz" +
-          (has_validation ? ", " + std::to_string(valid.t.size()) + " validation" : std::string()) +
-          "; " + std::to_string(r) + " base parameters");
-  std::vector<std::string> warnings;
-  if (ls.condition_number > request.condition_warning) {
-    warnings.push_back("poor excitation: the condition number of the base regressor is " +
-                       FormatShortest(ls.condition_number) + " (warning above " +
-                       FormatShortest(request.condition_warning) + ")");
-    Progress(kName, "warning: " + warnings.back());
-  }
-
-  // Physically consistent standard parameters (the identified URDF; the estimate itself for
-  // method consistent), on the same per-joint weights as WLS.
-  MatrixX Ww = W;
-  VectorX tw = tau;
-  for (Eigen::Index row = 0; row < Ww.rows(); ++row) {
-    const double s = ls.channel_sigma[row % nv];
-    const double w = s > 0.0 ? 1.0 / s : 1.0;
-    Ww.row(row) *= w;
-    tw[row] *= w;
-  }
-  VectorX prior = VectorX::Zero(p);
-  prior.head(p - motor.size()) = StandardParameters(model, options);
-  // Three starts, the lowest cost wins: the prior, and the least-squares estimate (dependent
-  // parameters at the prior) with its inconsistent links projected or replaced by a 1 kg body.
-  ConsistentOptions consistent_options;
-  consistent_options.prior_weight = request.prior_weight;
-  consistent_options.max_iterations = 100;
-  ConsistentResult consistent =
-      SolveConsistent(Ww, tw, model.num_links(), prior, consistent_options);
-  consistent_options.start = base.ToStandard(ls.beta, prior);
-  for (bool project : {true, false}) {
-    consistent_options.project_start = project;
-    ConsistentResult from_ls =
-        SolveConsistent(Ww, tw, model.num_links(), prior, consistent_options);
-    if (from_ls.final_cost < consistent.final_cost) consistent = std::move(from_ls);
-  }
-  Ww.resize(0, 0);
-
-  VectorX beta = ls.beta;
-  if (request.method == IdentifyMethod::kConsistent) beta = base.ToBase(consistent.phi);
-  const Fit fit = Evaluate(Wb * beta, tau, nv);
-  const Fit fit_consistent = Evaluate(W * consistent.phi, tau, nv);
-  Fit fit_valid, fit_valid_consistent;
-  VectorX tau_valid;
-  if (has_validation) {
-    MatrixX Wv;
-    Stack(model, options, motor, valid, &Wv, &tau_valid);
-    fit_valid = Evaluate(base.BaseRegressor(Wv) * beta, tau_valid, nv);
-    fit_valid_consistent = Evaluate(Wv * consistent.phi, tau_valid, nv);
-  }
-  if (!beta.allFinite() || !consistent.phi.allFinite())
-    throw std::runtime_error("the estimate has non-finite values");
-
-  const char* method_name = request.method == IdentifyMethod::kOls   ? "ols"
-                            : request.method == IdentifyMethod::kWls ? "wls"
-                                                                     : "consistent";
+  const std::vector<std::string> joints = CoordinateNames(model);
+  IdentifyFromLogsOptions options;
+  options.transmission = request.transmission;
+  options.processing = request.processing;
+  options.regressor = request.regressor;
+  options.method = request.method;
+  options.prior_weight = request.prior_weight;
+  options.condition_warning = request.condition_warning;
+  options.validation_fraction = request.validation_fraction;
+  const std::string model_line = "model " + request.model_path.string() + " (" +
+                                 std::to_string(model.num_links()) +
+                                 " links, nv = " + std::to_string(nv) + "): ";
+  bool first = true;
+  options.progress = [&](const std::string& line) {
+    Progress(kName, first ? model_line + line : line);
+    first = false;
+  };
+  const JointLogs logs = ReadSignals(request.data, model);
+  std::optional<JointLogs> validation_logs;
+  if (request.validation) validation_logs = ReadSignals(*request.validation, model);
+  const IdentifyFromLogsResult id = IdentifyFromLogs(model, logs, validation_logs, options);
+  const ProcessedLogs &train = id.train, &valid = id.validation;
+  const bool has_validation = id.has_validation;
+  const BaseParameters& base = id.base;
+  const LeastSquaresResult& ls = id.least_squares;
+  const ConsistentResult& consistent = id.consistent;
+  const IdentificationFit &fit = id.fit, &fit_consistent = id.fit_consistent,
+                          &fit_valid = id.validation_fit,
+                          &fit_valid_consistent = id.validation_fit_consistent;
+  const VectorX &beta = id.beta, &prior = id.prior, &tau_valid = id.validation_tau;
+  const std::vector<std::string>& warnings = id.warnings;
+  const int p = id.num_standard_parameters, r = base.rank();
+  const char* method_name = IdentifyMethodName(request.method);
   // ---- report ----
   std::ostringstream json_text;
   {
@@ -687,76 +412,21 @@ struct IdentifyArgs {
 };
 
 IdentifyMethod ParseMethod(const std::string& text, const std::string& what) {
-  if (text == "ols") return IdentifyMethod::kOls;
-  if (text == "wls") return IdentifyMethod::kWls;
-  if (text == "consistent") return IdentifyMethod::kConsistent;
-  throw Error(what + ": '" + text + "' is not one of ols, wls, consistent");
+  return Config::EnumFromText<IdentifyMethod>(text, what,
+                                              {{"ols", IdentifyMethod::kOls},
+                                               {"wls", IdentifyMethod::kWls},
+                                               {"consistent", IdentifyMethod::kConsistent}});
 }
 
-/// Reads values of the config with file:line:key context.
-class Reader {
- public:
-  Reader(const ConfigFile& config, fs::path root) : config_(config), root_(std::move(root)) {}
-
-  std::string Where(const YAML::Node& node, const std::string& key) const {
-    return config_.Where(node, key);
-  }
-  std::string String(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsScalar()) throw Error(Where(node, key) + ": expected a single value");
-    return node.Scalar();
-  }
-  double Number(const YAML::Node& node, const std::string& key) const {
-    return ParseNumber(String(node, key), Where(node, key));
-  }
-  int Integer(const YAML::Node& node, const std::string& key, int lo, int hi) const {
-    const double x = Number(node, key);
-    if (x != std::floor(x) || x < lo || x > hi)
-      throw Error(Where(node, key) + ": expected an integer in [" + std::to_string(lo) + ", " +
-                  std::to_string(hi) + "], got " + String(node, key));
-    return static_cast<int>(x);
-  }
-  bool Bool(const YAML::Node& node, const std::string& key) const {
-    const std::string s = String(node, key);
-    if (s == "true" || s == "yes" || s == "on") return true;
-    if (s == "false" || s == "no" || s == "off") return false;
-    throw Error(Where(node, key) + ": expected true or false, got '" + s + "'");
-  }
-  VectorX Numbers(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsSequence()) throw Error(Where(node, key) + ": expected a list of numbers");
-    VectorX v(static_cast<Eigen::Index>(node.size()));
-    for (std::size_t i = 0; i < node.size(); ++i)
-      v[static_cast<Eigen::Index>(i)] = Number(node[i], key + "[" + std::to_string(i) + "]");
-    return v;
-  }
-  /// A path relative to the project root; "../shared/..." is taken from $MOTID_SHARED when set.
-  fs::path Path(const YAML::Node& node, const std::string& key) const {
-    const std::string text = String(node, key);
-    const fs::path path = ResolveConfigPath(text, root_);
-    if (!fs::exists(path)) throw Error(Where(node, key) + ": no such file " + path.string());
-    return path;
-  }
-  const ConfigFile& config() const { return config_; }
-
- private:
-  const ConfigFile& config_;
-  fs::path root_;
-};
-
-IdentifyData ReadDataSection(const Reader& in, const YAML::Node& node, const std::string& key) {
+IdentifyData ReadDataSection(const Config& in, const YAML::Node& node, const std::string& key) {
   if (!node.IsMap()) throw Error(in.Where(node, key) + ": expected a mapping");
-  in.config().CheckKeys(node, key, {"layout", "file", "q", "qd", "tau", "time", "rate"});
+  in.Keys(node, key, {"layout", "file", "q", "qd", "tau", "time", "rate"});
   IdentifyData d;
-  const std::string layout = node["layout"] ? in.String(node["layout"], key + ".layout") : "csv";
-  if (layout == "csv") {
-    d.layout = IdentifyData::Layout::kCsv;
-  } else if (layout == "tables") {
-    d.layout = IdentifyData::Layout::kTables;
-  } else if (layout == "stacked") {
-    d.layout = IdentifyData::Layout::kStacked;
-  } else {
-    throw Error(in.Where(node["layout"], key + ".layout") + ": '" + layout +
-                "' is not one of csv, tables, stacked");
-  }
+  if (node["layout"])
+    d.layout = in.Enum<IdentifyData::Layout>(node["layout"], key + ".layout",
+                                             {{"csv", IdentifyData::Layout::kCsv},
+                                              {"tables", IdentifyData::Layout::kTables},
+                                              {"stacked", IdentifyData::Layout::kStacked}});
   if (d.layout == IdentifyData::Layout::kCsv) {
     if (!node["file"]) throw Error(in.Where(node, key) + ": layout csv needs 'file'");
     d.csv = in.Path(node["file"], key + ".file");
@@ -764,7 +434,9 @@ IdentifyData ReadDataSection(const Reader& in, const YAML::Node& node, const std
   }
   for (const char* need : {"q", "tau"})
     if (!node[need])
-      throw Error(in.Where(node, key) + ": layout " + layout + " needs '" + need + "'");
+      throw Error(in.Where(node, key) + ": layout " +
+                  (d.layout == IdentifyData::Layout::kTables ? "tables" : "stacked") + " needs '" +
+                  need + "'");
   d.q = in.Path(node["q"], key + ".q");
   d.tau = in.Path(node["tau"], key + ".tau");
   if (node["qd"]) d.qd = in.Path(node["qd"], key + ".qd");
@@ -778,55 +450,27 @@ IdentifyData ReadDataSection(const Reader& in, const YAML::Node& node, const std
   return d;
 }
 
-Model ReadModel(const fs::path& path, bool inertials, const std::string& what) {
-  UrdfOptions options;
-  options.read_geometry = false;
-  try {
-    if (inertials) return ReadUrdf(path.string(), options);
-    // Without <inertial> elements every link reads as massless; the identification needs only
-    // the kinematics.
-    std::string xml = ReadText(path, "URDF");
-    for (std::size_t a; (a = xml.find("<inertial")) != std::string::npos;) {
-      const std::size_t b = xml.find("</inertial>", a);
-      if (b == std::string::npos) break;
-      xml.erase(a, b + 11 - a);
-    }
-    return ParseUrdf(xml, path.string(), options);
-  } catch (const Error& e) {
-    throw Error(what + ": " + e.what());
-  }
-}
-
 IdentifyRequest ResolveRequest(const IdentifyArgs& args) {
   if (args.common.config_path.empty())
     throw Error("CONFIG: motid identify needs a config file (see 'motid identify --help')");
-  const ConfigFile config = ConfigFile::Load(args.common.config_path);
+  const Config config = Config::Load(args.common.config_path);
   const YAML::Node& root = config.root();
-  config.CheckKeys(
+  config.Keys(
       root, "",
       {"project_root", "model", "urdf_inertials", "data", "validation", "validation_fraction",
        "transmission", "processing", "parameters", "method", "prior_weight", "condition_warning"});
-  fs::path base_dir = fs::absolute(args.common.config_path).parent_path();
-  if (const YAML::Node pr = root["project_root"]) {
-    if (!pr.IsScalar())
-      throw Error(config.Where(pr, "project_root") + ": expected a folder, relative to the config");
-    base_dir = (base_dir / pr.Scalar()).lexically_normal();
-  }
-  const Reader in(config, base_dir);
+  const Config& in = config;
 
   IdentifyRequest request;
   request.config_path = args.common.config_path;
   if (!root["model"]) throw Error(config.path() + ": no 'model' (a URDF file)");
   request.model_path = in.Path(root["model"], "model");
-  if (root["urdf_inertials"]) {
-    const std::string v = in.String(root["urdf_inertials"], "urdf_inertials");
-    if (v != "read" && v != "ignore")
-      throw Error(in.Where(root["urdf_inertials"], "urdf_inertials") + ": '" + v +
-                  "' is not one of read, ignore");
-    request.read_urdf_inertials = v == "read";
-  }
+  if (root["urdf_inertials"])
+    request.read_urdf_inertials = in.Enum<bool>(root["urdf_inertials"], "urdf_inertials",
+                                                {{"read", true}, {"ignore", false}});
   request.model =
-      ReadModel(request.model_path, request.read_urdf_inertials, in.Where(root["model"], "model"));
+      LoadModel(request.model_path.string(), in.Where(root["model"], "model"),
+                {.read_inertials = request.read_urdf_inertials, .read_geometry = false});
   const int nv = request.model.nv();
   if (nv == 0) throw Error(in.Where(root["model"], "model") + ": the model has no joints");
 
@@ -842,8 +486,7 @@ IdentifyRequest ResolveRequest(const IdentifyArgs& args) {
   }
 
   if (const YAML::Node t = root["transmission"]) {
-    config.CheckKeys(t, "transmission",
-                     {"gear_ratios", "couplings", "position_offsets", "motor_terms"});
+    config.Keys(t, "transmission", {"gear_ratios", "couplings", "position_offsets", "motor_terms"});
     IdentifyTransmission& tr = request.transmission;
     tr.enabled = true;
     tr.R = MatrixX::Identity(nv, nv);
@@ -879,9 +522,9 @@ IdentifyRequest ResolveRequest(const IdentifyArgs& args) {
   }
 
   if (const YAML::Node pr = root["processing"]) {
-    config.CheckKeys(pr, "processing",
-                     {"resample_hz", "time_range", "lowpass_hz", "filter_torques", "filter_order",
-                      "trim", "decimate"});
+    config.Keys(pr, "processing",
+                {"resample_hz", "time_range", "lowpass_hz", "filter_torques", "filter_order",
+                 "trim", "decimate"});
     IdentifyProcessing& p = request.processing;
     if (pr["resample_hz"]) p.resample_hz = in.Number(pr["resample_hz"], "processing.resample_hz");
     if (pr["time_range"]) {
@@ -901,36 +544,7 @@ IdentifyRequest ResolveRequest(const IdentifyArgs& args) {
     if (pr["decimate"]) p.decimate = in.Integer(pr["decimate"], "processing.decimate", 1, 100000);
   }
 
-  if (const YAML::Node pa = root["parameters"]) {
-    config.CheckKeys(pa, "parameters", {"friction", "rotor_inertia", "coulomb_velocity"});
-    RegressorOptions& o = request.regressor;
-    if (const YAML::Node f = pa["friction"]) {
-      if (!f.IsSequence())
-        throw Error(in.Where(f, "parameters.friction") +
-                    ": expected a list of viscous, coulomb, offset");
-      for (std::size_t i = 0; i < f.size(); ++i) {
-        const std::string key = "parameters.friction[" + std::to_string(i) + "]";
-        const std::string v = in.String(f[i], key);
-        if (v == "viscous") {
-          o.viscous_friction = true;
-        } else if (v == "coulomb") {
-          o.coulomb_friction = true;
-        } else if (v == "offset") {
-          o.friction_offset = true;
-        } else {
-          throw Error(in.Where(f[i], key) + ": '" + v + "' is not one of viscous, coulomb, offset");
-        }
-      }
-    }
-    if (pa["rotor_inertia"])
-      o.rotor_inertia = in.Bool(pa["rotor_inertia"], "parameters.rotor_inertia");
-    if (pa["coulomb_velocity"]) {
-      o.coulomb_velocity = in.Number(pa["coulomb_velocity"], "parameters.coulomb_velocity");
-      if (!(o.coulomb_velocity > 0.0))
-        throw Error(in.Where(pa["coulomb_velocity"], "parameters.coulomb_velocity") +
-                    ": must be > 0");
-    }
-  }
+  if (const YAML::Node pa = root["parameters"]) ReadRegressorParameters(in, pa, &request.regressor);
   if (*args.method_option) {
     request.method = ParseMethod(args.method, "--method");
   } else if (root["method"]) {

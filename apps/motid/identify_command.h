@@ -9,13 +9,12 @@
 #include <vector>
 
 #include "common.h"
+#include "motid/ident/identify_from_logs.h"
 #include "motid/ident/regressor.h"
 #include "motid/model/model.h"
 #include "motid/spatial/types.h"
 
 namespace motid::app {
-
-enum class IdentifyMethod { kOls, kWls, kConsistent };
 
 /// Where the samples of one run come from.
 struct IdentifyData {
@@ -27,27 +26,6 @@ struct IdentifyData {
   Layout layout = Layout::kCsv;
   std::filesystem::path csv, q, qd, tau, time;  ///< empty: absent
   double rate_hz = 0.0;                         ///< sampling rate when there is no time
-};
-
-/// Motor-side logs: q_motor = R q (plus offsets removed), tau = R^T tau_motor.
-struct IdentifyTransmission {
-  bool enabled = false;
-  MatrixX R;        ///< nv x nv
-  VectorX offsets;  ///< added to the joint positions after the conversion
-  /// Friction and rotor-inertia columns of every motor that drives more than one joint (a row of
-  /// R with several entries), in that motor's velocity u = (R qd)_k / R_kk, acting on the joints
-  /// through (R^T)_k / R_kk.
-  bool motor_terms = false;
-};
-
-struct IdentifyProcessing {
-  double resample_hz = 0.0;  ///< 0: resample only irregular times (at their mean rate)
-  std::optional<double> time_begin, time_end;
-  double lowpass_hz = 0.0;     ///< 0: no filter
-  bool filter_torques = true;  ///< also low-pass the torques (else only q and qd)
-  int filter_order = 4;
-  int trim = 0;  ///< samples dropped at each end after differentiation
-  int decimate = 1;
 };
 
 /// A validated `motid identify` request.

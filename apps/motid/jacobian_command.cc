@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "motid/cmtm/jacobians.h"
+#include "motid/model/coordinate_names.h"
 
 namespace motid::app {
 namespace {
@@ -39,13 +40,12 @@ struct Request {
 };
 
 Of ParseOf(const std::string& text, const std::string& what) {
-  if (text == "torque") return Of::kTorque;
-  if (text == "torque-row") return Of::kTorqueRow;
-  if (text == "link-motion") return Of::kLinkMotion;
-  if (text == "link-force") return Of::kLinkForce;
-  if (text == "joint-force") return Of::kJointForce;
-  throw Error(what + ": '" + text +
-              "' is not one of torque, torque-row, link-motion, link-force, joint-force");
+  return Config::EnumFromText<Of>(text, what,
+                                  {{"torque", Of::kTorque},
+                                   {"torque-row", Of::kTorqueRow},
+                                   {"link-motion", Of::kLinkMotion},
+                                   {"link-force", Of::kLinkForce},
+                                   {"joint-force", Of::kJointForce}});
 }
 
 int ParseLink(const Model& model, const std::string& text, const std::string& what) {
@@ -60,11 +60,10 @@ int ParseLink(const Model& model, const std::string& text, const std::string& wh
 }
 
 Request Resolve(const JacobianArgs& args) {
-  std::optional<ConfigFile> config;
+  std::optional<Config> config;
   if (!args.common.config_path.empty()) {
-    config = ConfigFile::Load(args.common.config_path);
-    config->CheckKeys(config->root(), "",
-                      {"model", "q", "qd", "qdd", "of", "link", "wrt", "format"});
+    config = Config::Load(args.common.config_path);
+    config->Keys(config->root(), "", {"model", "q", "qd", "qdd", "of", "link", "wrt", "format"});
   }
   const auto where = [&](std::string_view key) {
     return config->Where(config->root()[std::string(key)], key);
@@ -118,42 +117,27 @@ Request Resolve(const JacobianArgs& args) {
   if (r.of == Of::kTorqueRow && r.link >= 0 && r.model.link(r.link).nv == 0)
     throw Error("--link: joint of link '" + r.model.link(r.link).name + "' is fixed (no torque)");
   if (const auto wrt = text(args.wrt_option, args.wrt, "wrt", &what)) {
-    if (*wrt == "coordinates")
-      r.vars = JacobianVariables::kCoordinates;
-    else if (*wrt == "tangent")
-      r.vars = JacobianVariables::kTangent;
-    else
-      throw Error(what + ": '" + *wrt + "' is not one of coordinates, tangent");
+    r.vars =
+        Config::EnumFromText<JacobianVariables>(*wrt, what,
+                                                {{"coordinates", JacobianVariables::kCoordinates},
+                                                 {"tangent", JacobianVariables::kTangent}});
   }
   if (const auto f = text(args.format_option, args.format, "format", &what)) {
-    if (*f == "csv")
-      r.json = false;
-    else if (*f == "json")
-      r.json = true;
-    else
-      throw Error(what + ": '" + *f + "' is not one of csv, json");
+    r.json = Config::EnumFromText<bool>(*f, what, {{"csv", false}, {"json", true}});
   }
   r.out_dir = args.common.out_dir;
   if (!r.out_dir.empty()) PrepareOutputDirectory(r.out_dir, "--out");
   return r;
 }
 
-// "<prefix>:<joint>" or "<prefix>:<joint>[k]" for multi-DOF joints.
-std::string CoordinateName(std::string_view prefix, const Link& l, int k) {
-  std::ostringstream s;
-  s << prefix << ':' << l.joint_name;
-  if (l.nv > 1) s << '[' << k << ']';
-  return s.str();
-}
-
 // Column names: [q | qd | qdd] (or [theta | psi | psidot]) per coordinate.
 std::vector<std::string> ColumnNames(const Model& model, JacobianVariables vars) {
   const char* names[2][3] = {{"q", "qd", "qdd"}, {"theta", "psi", "psidot"}};
   const int form = vars == JacobianVariables::kCoordinates ? 0 : 1;
+  const std::vector<std::string> coordinates = CoordinateNames(model);
   std::vector<std::string> out;
   for (int b = 0; b < 3; ++b)
-    for (const Link& l : model.links())
-      for (int k = 0; k < l.nv; ++k) out.push_back(CoordinateName(names[form][b], l, k));
+    for (const std::string& c : coordinates) out.push_back(std::string(names[form][b]) + ":" + c);
   return out;
 }
 
@@ -169,12 +153,12 @@ std::vector<std::string> RowNames(const Request& r) {
   };
   switch (r.of) {
     case Of::kTorque:
-      for (const Link& l : r.model.links())
-        for (int k = 0; k < l.nv; ++k) out.push_back(CoordinateName("tau", l, k));
+      for (const std::string& c : CoordinateNames(r.model)) out.push_back("tau:" + c);
       break;
     case Of::kTorqueRow: {
       const Link& l = r.model.link(r.link);
-      for (int k = 0; k < l.nv; ++k) out.push_back(CoordinateName("tau", l, k));
+      const std::vector<std::string> coordinates = CoordinateNames(r.model);
+      for (int k = 0; k < l.nv; ++k) out.push_back("tau:" + coordinates[l.idx_v + k]);
       break;
     }
     case Of::kLinkMotion:

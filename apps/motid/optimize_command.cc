@@ -419,6 +419,11 @@ SubcommandAction AddOptimizeCommand(CLI::App* command) {
       ->add_option("--max-iterations", args->max_iterations,
                    "override the iteration limit of every solve (per penalty stage)")
       ->type_name("N");
+  command
+      ->add_option("--threads", args->threads,
+                   "override solver.threads: threads of the motion problem's evaluation (0: all)")
+      ->type_name("N")
+      ->check(CLI::NonNegativeNumber);
   command->footer(
       "The config sets model, trajectory, grid, terms, solver and output; see "
       "docs/apps.md and data/examples/spherical5.yaml.");

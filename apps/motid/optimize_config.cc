@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "motid/model/coordinate_names.h"
 #include "motid/spatial/so3.h"
 
 namespace motid::app {
@@ -15,78 +16,8 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// ---- typed reading of config nodes, every error naming file, line and key path ----
-
-class Reader {
- public:
-  explicit Reader(const ConfigFile& config) : config_(config) {}
-  const ConfigFile& config() const { return config_; }
-
-  std::string Where(const YAML::Node& node, const std::string& path) const {
-    return config_.Where(node, path);
-  }
-  /// Rejects a non-mapping `node` and any key of it not in `allowed`.
-  void Keys(const YAML::Node& node, const std::string& path,
-            const std::vector<std::string_view>& allowed) const {
-    if (!node.IsMap()) throw Error(Where(node, path) + ": expected a mapping of keys");
-    for (const auto& entry : node) {
-      const std::string name = entry.first.IsScalar() ? entry.first.Scalar() : "<non-scalar key>";
-      if (std::find(allowed.begin(), allowed.end(), name) != allowed.end()) continue;
-      std::string list;
-      for (std::string_view a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-      throw Error(Where(entry.first, "") + ": unknown key '" +
-                  (path.empty() ? name : path + "." + name) + "' (allowed: " + list + ")");
-    }
-  }
-  std::string String(const YAML::Node& node, const std::string& path) const {
-    if (!node.IsScalar()) throw Error(Where(node, path) + ": expected a single value");
-    return node.Scalar();
-  }
-  double Number(const YAML::Node& node, const std::string& path) const {
-    return ParseNumber(String(node, path), Where(node, path));
-  }
-  double Positive(const YAML::Node& node, const std::string& path) const {
-    const double x = Number(node, path);
-    if (!(x > 0.0)) throw Error(Where(node, path) + ": must be > 0, got " + FormatShortest(x));
-    return x;
-  }
-  int Integer(const YAML::Node& node, const std::string& path, int min) const {
-    const double x = Number(node, path);
-    if (x != std::floor(x) || x < min || x > 1e9)
-      throw Error(Where(node, path) + ": expected an integer >= " + std::to_string(min) + ", got " +
-                  String(node, path));
-    return static_cast<int>(x);
-  }
-  bool Bool(const YAML::Node& node, const std::string& path) const {
-    const std::string s = String(node, path);
-    if (s == "true" || s == "yes") return true;
-    if (s == "false" || s == "no") return false;
-    throw Error(Where(node, path) + ": expected true or false, got '" + s + "'");
-  }
-  /// A list of numbers; `size` >= 0 requires that many (a single number is broadcast).
-  VectorX Numbers(const YAML::Node& node, const std::string& path, int size = -1) const {
-    if (node.IsScalar() && size >= 1) return VectorX::Constant(size, Number(node, path));
-    if (!node.IsSequence())
-      throw Error(Where(node, path) + ": expected a list of numbers, e.g. [0.1, 0.2]");
-    VectorX values(static_cast<Eigen::Index>(node.size()));
-    for (std::size_t i = 0; i < node.size(); ++i)
-      values[static_cast<Eigen::Index>(i)] = Number(node[i], path + "[" + std::to_string(i) + "]");
-    if (size >= 0 && values.size() != size)
-      throw Error(Where(node, path) + ": expected " + std::to_string(size) + " numbers, got " +
-                  std::to_string(values.size()));
-    return values;
-  }
-  std::vector<std::string> Strings(const YAML::Node& node, const std::string& path) const {
-    if (!node.IsSequence()) throw Error(Where(node, path) + ": expected a list of names");
-    std::vector<std::string> out;
-    for (std::size_t i = 0; i < node.size(); ++i)
-      out.push_back(String(node[i], path + "[" + std::to_string(i) + "]"));
-    return out;
-  }
-
- private:
-  const ConfigFile& config_;
-};
+/// solver.gradient and --gradient: whether the gradient is by finite differences.
+const EnumTable<bool> kGradients = {{"analytic", false}, {"finite_difference", true}};
 
 Quantity ParseQuantity(const std::string& s, const std::string& where) {
   static const std::pair<std::string_view, Quantity> kNames[] = {
@@ -139,7 +70,7 @@ int FindJointOrThrow(const Model& model, const std::string& name, const std::str
 }
 
 /// One `terms` entry, expanded into one Term per joint coordinate or point pair.
-void ParseTerm(const Reader& r, const YAML::Node& node, const std::string& path, const Model& model,
+void ParseTerm(const Config& r, const YAML::Node& node, const std::string& path, const Model& model,
                std::vector<Term>* terms, std::vector<std::vector<double>>* scales) {
   r.Keys(node, path, {"name",       "kind",
                       "quantity",   "joint",
@@ -164,15 +95,8 @@ void ParseTerm(const Reader& r, const YAML::Node& node, const std::string& path,
   const bool has_bounds = at("limit") || at("lower") || at("upper");
   base.kind = has_bounds ? TermKind::kBounds : TermKind::kTarget;
   if (at("kind")) {
-    const std::string kind = r.String(at("kind"), sub("kind"));
-    if (kind == "target") {
-      base.kind = TermKind::kTarget;
-    } else if (kind == "bounds") {
-      base.kind = TermKind::kBounds;
-    } else {
-      throw Error(r.Where(at("kind"), sub("kind")) + ": '" + kind +
-                  "' is not one of target, bounds");
-    }
+    base.kind = r.Enum<TermKind>(at("kind"), sub("kind"),
+                                 {{"target", TermKind::kTarget}, {"bounds", TermKind::kBounds}});
   }
   const bool bounds = base.kind == TermKind::kBounds;
   if (bounds && (at("target") || at("target_rotation")))
@@ -300,7 +224,7 @@ void ParseTerm(const Reader& r, const YAML::Node& node, const std::string& path,
   push(std::move(base));
 }
 
-void ParseSolverSettings(const Reader& r, const YAML::Node& node, const std::string& path,
+void ParseSolverSettings(const Config& r, const YAML::Node& node, const std::string& path,
                          MotionSolverOptions* o) {
   const auto sub = [&](const char* key) { return path + "." + key; };
   if (node["max_iterations"])
@@ -336,7 +260,7 @@ const std::vector<std::string_view> kSolverSettingKeys = {
     "max_penalty_stages", "target_tolerance",   "violation_tolerance", "function_tolerance",
     "gradient_tolerance", "parameter_tolerance"};
 
-void ParseSolver(const Reader& r, const YAML::Node& node, OptimizeRequest* req) {
+void ParseSolver(const Config& r, const YAML::Node& node, OptimizeRequest* req) {
   const std::string path = "solver";
   std::vector<std::string_view> allowed(kSolverSettingKeys);
   for (std::string_view k :
@@ -354,14 +278,9 @@ void ParseSolver(const Reader& r, const YAML::Node& node, OptimizeRequest* req) 
                         std::string_view(key) == "final" ? &req->final_solver : &req->step_solver);
   }
   if (node["gradient"]) {
-    const std::string g = r.String(node["gradient"], path + ".gradient");
-    if (g == "finite_difference") {
+    if (r.Enum<bool>(node["gradient"], path + ".gradient", kGradients))
       req->step_solver.finite_difference_gradient = req->final_solver.finite_difference_gradient =
           true;
-    } else if (g != "analytic") {
-      throw Error(r.Where(node["gradient"], path + ".gradient") + ": '" + g +
-                  "' is not one of analytic, finite_difference");
-    }
   }
   if (node["penalty_margin"]) {
     req->problem_options.penalty_margin =
@@ -375,14 +294,12 @@ void ParseSolver(const Reader& r, const YAML::Node& node, OptimizeRequest* req) 
     req->progress_every = r.Integer(node["progress_every"], path + ".progress_every", 0);
 }
 
-BoundaryCondition ParseCondition(const Reader& r, const YAML::Node& node, const std::string& path) {
-  const std::string s = r.String(node, path);
-  if (s == "clamped") return BoundaryCondition::kClamped;
-  if (s == "free") return BoundaryCondition::kFree;
-  throw Error(r.Where(node, path) + ": '" + s + "' is not one of clamped, free");
+BoundaryCondition ParseCondition(const Config& r, const YAML::Node& node, const std::string& path) {
+  return r.Enum<BoundaryCondition>(
+      node, path, {{"clamped", BoundaryCondition::kClamped}, {"free", BoundaryCondition::kFree}});
 }
 
-void ParseTrajectory(const Reader& r, const YAML::Node& node, OptimizeRequest* req) {
+void ParseTrajectory(const Config& r, const YAML::Node& node, OptimizeRequest* req) {
   const std::string path = "trajectory";
   r.Keys(node, path,
          {"degree", "num_bases", "spacing", "t_start", "start", "end", "start_position",
@@ -439,7 +356,7 @@ void ParseTrajectory(const Reader& r, const YAML::Node& node, OptimizeRequest* r
     req->problem_options.free_anchors.push_back(anchor);
 }
 
-void ParseOutput(const Reader& r, const YAML::Node& node, OptimizeRequest* req) {
+void ParseOutput(const Config& r, const YAML::Node& node, OptimizeRequest* req) {
   const std::string path = "output";
   r.Keys(node, path,
          {"snapshots", "end_effector", "end_effector_offset", "view_direction", "width", "height",
@@ -469,20 +386,15 @@ void ParseOutput(const Reader& r, const YAML::Node& node, OptimizeRequest* req) 
 }  // namespace
 
 std::string CoordinateName(const Model& model, int coordinate) {
-  for (int i = 0; i < model.num_links(); ++i) {
-    const Link& l = model.link(i);
-    if (coordinate < l.idx_v || coordinate >= l.idx_v + l.nv) continue;
-    return l.nv == 1 ? l.joint_name
-                     : l.joint_name + "[" + std::to_string(coordinate - l.idx_v) + "]";
-  }
+  if (coordinate >= 0 && coordinate < model.nv()) return CoordinateNames(model)[coordinate];
   return "q[" + std::to_string(coordinate) + "]";
 }
 
 OptimizeRequest ResolveOptimizeRequest(const OptimizeArgs& args) {
   if (args.common.config_path.empty())
     throw Error("CONFIG: motid optimize needs a config file (see docs/apps.md)");
-  const ConfigFile config = ConfigFile::Load(args.common.config_path);
-  const Reader r(config);
+  const Config config = Config::Load(args.common.config_path);
+  const Config& r = config;
   const YAML::Node& root = config.root();
   r.Keys(root, "", {"model", "trajectory", "grid", "terms", "solver", "output"});
   OptimizeRequest req;
@@ -508,13 +420,12 @@ OptimizeRequest ResolveOptimizeRequest(const OptimizeArgs& args) {
   if (root["output"]) ParseOutput(r, root["output"], &req);
 
   if (!args.gradient.empty()) {
-    if (args.gradient != "analytic" && args.gradient != "finite_difference")
-      throw Error("--gradient: '" + args.gradient + "' is not one of analytic, finite_difference");
     req.step_solver.finite_difference_gradient = req.final_solver.finite_difference_gradient =
-        args.gradient == "finite_difference";
+        Config::EnumFromText<bool>(args.gradient, "--gradient", kGradients);
   }
   if (args.max_iterations >= 0)
     req.step_solver.max_iterations = req.final_solver.max_iterations = args.max_iterations;
+  if (args.threads >= 0) req.problem_options.num_threads = args.threads;
   req.out_dir = args.common.out_dir;
   if (!req.out_dir.empty()) PrepareOutputDirectory(req.out_dir, "--out");
   return req;

@@ -47,6 +47,7 @@ struct OptimizeArgs {
   CommonOptions common;
   std::string gradient;
   int max_iterations = -1;
+  int threads = -1;  ///< >= 0: overrides solver.threads (0: all cores)
 };
 
 /// Reads and checks the config named by `args` (motid::Error naming file, line and key path).

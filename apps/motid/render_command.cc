@@ -21,10 +21,12 @@
 #include "motid/cmtm/kinematics.h"
 #include "motid/io/c3d.h"
 #include "motid/io/csv.h"
+#include "motid/io/marker_file.h"
 #include "motid/io/marker_set.h"
 #include "motid/io/marker_trajectories.h"
 #include "motid/io/opensim_table.h"
 #include "motid/io/trc.h"
+#include "motid/model/coordinate_names.h"
 #include "motid/viz/camera.h"
 #include "motid/viz/image.h"
 #include "motid/viz/plot.h"
@@ -59,12 +61,11 @@ class Settings {
  public:
   explicit Settings(const RenderArgs& args) : args_(args) {
     if (args.common.config_path.empty()) return;
-    config_ = ConfigFile::Load(args.common.config_path);
-    config_->CheckKeys(
-        config_->root(), "",
-        {"model",   "markers",   "q",        "trajectory", "measured", "time",   "lab_up",
-         "azimuth", "elevation", "distance", "target",     "eye",      "fov",    "width",
-         "height",  "output",    "fps",      "ground",     "plot",     "columns"});
+    config_ = Config::Load(args.common.config_path);
+    config_->Keys(config_->root(), "",
+                  {"model",   "markers",   "q",        "trajectory", "measured", "time",   "lab_up",
+                   "azimuth", "elevation", "distance", "target",     "eye",      "fov",    "width",
+                   "height",  "output",    "fps",      "ground",     "plot",     "columns"});
   }
 
   /// The text of `key`, and in `what` the option or config location it came from.
@@ -140,7 +141,7 @@ class Settings {
 
  private:
   const RenderArgs& args_;
-  std::optional<ConfigFile> config_;
+  std::optional<Config> config_;
 };
 
 std::string Extension(const std::string& path) {
@@ -161,11 +162,7 @@ void RequireFile(const std::string& path, const std::string& what) {
 /// prefixed "q:", or else q0 ... q<nv-1> in coordinate order.
 std::vector<int> CoordinateColumns(const Model& model, const TimeTable& table,
                                    const std::string& what) {
-  std::vector<std::string> names;
-  for (const Link& link : model.links())
-    for (int k = 0; k < link.nv; ++k)
-      names.push_back(link.nv == 1 ? link.joint_name
-                                   : link.joint_name + "[" + std::to_string(k) + "]");
+  const std::vector<std::string> names = CoordinateNames(model);
   std::vector<int> columns(names.size(), -1);
   for (std::size_t v = 0; v < names.size(); ++v) {
     columns[v] = table.Find(names[v]);
@@ -415,24 +412,19 @@ Request Resolve(const RenderArgs& args) {
 
   if (const auto path = settings.Text("measured", &what)) {
     RequireFile(*path, what);
-    const std::string ext = Extension(*path);
     Measured m;
-    if (ext == ".trc")
-      m.markers = ReadTrc(*path);
-    else if (ext == ".c3d")
-      m.markers = ReadC3d(*path).markers;
-    else
-      throw Error(what + ": '" + *path + "': unknown marker format '" + ext + "' (trc, c3d)");
+    if (!IsMarkerFile(*path))
+      throw Error(what + ": '" + *path + "': unknown marker format '" + Extension(*path) +
+                  "' (trc, c3d)");
+    m.markers = ReadMarkerFile(*path);
     if (m.markers.num_frames() == 0) throw Error(what + ": '" + *path + "' has no frames");
     r.measured = std::move(m);
   }
   if (const auto up = settings.Text("lab_up", &what)) {
-    if (*up == "y") {
+    if (Config::EnumFromText<bool>(*up, what, {{"z", false}, {"y", true}})) {
       // OpenSim's lab convention (y up) to the z-up world: (x, y, z) -> (x, -z, y).
       const Matrix3 R = (Matrix3() << 1, 0, 0, 0, 0, -1, 0, 1, 0).finished();
       if (r.measured) r.measured->to_world = R;
-    } else if (*up != "z") {
-      throw Error(what + ": '" + *up + "' is not one of z, y");
     }
   }
   r.time = settings.Number("time", &what);
