@@ -17,14 +17,32 @@ add_library(motid::autodiff_support ALIAS motid_autodiff_support)
 target_include_directories(motid_autodiff_support INTERFACE support)
 target_link_libraries(motid_autodiff_support INTERFACE motid::model Ceres::ceres)
 
-# ---- the motid command (tests/app_test.cc) and the installed package (tests/install/) ----
+# ---- the motid command (tests/apps/: one file per subcommand on a shared runner) and the
+# installed package (tests/install/) ----
 if(TARGET motid)
   find_package(yaml-cpp REQUIRED)
-  motid_add_test(app_test SOURCES app_test.cc DEPS motid::cmtm motid::io yaml-cpp LABELS app)
+  motid_add_test(app_test
+    SOURCES apps/app_runner.cc apps/command_and_eval_test.cc apps/jacobian_test.cc
+            apps/convert_test.cc apps/render_test.cc apps/optimize_test.cc apps/identify_test.cc
+            apps/calibrate_test.cc apps/excite_test.cc
+    DEPS motid::cmtm motid::io motid_simulated_mocap yaml-cpp LABELS app)
   target_compile_definitions(app_test PRIVATE MOTID_APP_PATH="$<TARGET_FILE:motid>"
                                               MOTID_PROJECT_VERSION="${PROJECT_VERSION}")
   add_dependencies(app_test motid)
+  # The config layer of the command in-process: its error texts are pinned here.
+  motid_add_test(app_config_test SOURCES apps/config_test.cc DEPS motid_app LABELS app)
 endif()
+
+# The library graph of docs/design/architecture.md holds in the code, and its checker fails on a
+# forbidden include.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME include_graph
+         COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/tools/check_include_graph"
+                 --root "${PROJECT_SOURCE_DIR}")
+add_test(NAME include_graph_checker
+         COMMAND Python3::Interpreter
+                 "${CMAKE_CURRENT_SOURCE_DIR}/include_graph/check_include_graph_test.py"
+                 "${PROJECT_SOURCE_DIR}/tools/check_include_graph")
 
 add_test(NAME install_consumer
   COMMAND "${CMAKE_COMMAND}"

@@ -4,7 +4,6 @@
 // nominal places, with 1 mm noise and gaps. data/examples/synthetic_mocap/ holds its output; the
 // demo calibrates it when the real subject01 data are absent.
 //   motid_synthesize_mocap MODEL.urdf MARKERS.yaml OUT_DIR
-#include <cmath>
 #include <exception>
 #include <filesystem>
 #include <iostream>
@@ -12,11 +11,10 @@
 #include <string>
 
 #include "motid/calib/skeleton.h"
-#include "motid/cmtm/data.h"
-#include "motid/cmtm/kinematics.h"
 #include "motid/io/marker_set.h"
 #include "motid/io/trc.h"
 #include "motid/model/urdf.h"
+#include "simulated_mocap.h"
 
 namespace motid {
 namespace {
@@ -27,52 +25,21 @@ constexpr std::pair<const char*, double> kScales[] = {
     {"tibia_r", 1.05}, {"tibia_l", 1.05}, {"torso", 0.97},
 };
 
-VectorX Pose(const Model& model, double t, double amplitude) {
-  VectorX q = VectorX::Zero(model.nv());
-  const auto v = [&](const char* joint) { return model.link(model.FindJoint(joint)).idx_v; };
-  q[v("ground_pelvis")] = 0.3 * t;   // forward, along the lab's x
-  q[v("ground_pelvis") + 1] = 0.97;  // pelvis height (the lab's y)
-  q[v("hip_r") + 2] = amplitude * std::sin(5.0 * t);
-  q[v("hip_l") + 2] = -amplitude * std::sin(5.0 * t);
-  q[v("hip_r")] = 0.2 * amplitude * std::cos(5.0 * t);
-  q[v("hip_l")] = -0.2 * amplitude * std::cos(5.0 * t);
-  q[v("knee_angle_r")] = -amplitude * (1.0 + std::sin(5.0 * t + 1.0));
-  q[v("knee_angle_l")] = -amplitude * (1.0 - std::sin(5.0 * t + 1.0));
-  q[v("ankle_angle_r")] = 0.4 * amplitude * std::sin(5.0 * t + 2.0);
-  q[v("ankle_angle_l")] = -0.4 * amplitude * std::sin(5.0 * t + 2.0);
-  q[v("back") + 2] = 0.15 * amplitude * std::sin(2.5 * t);
-  return q;
-}
-
 void WriteTrial(const Model& model, const MarkerSet& markers, const std::filesystem::path& path,
                 int frames, double amplitude, bool gaps, std::mt19937_64* rng) {
-  std::normal_distribution<double> noise(0.0, 0.001);
-  MarkerTrajectories trc;
-  for (const Marker& m : markers.markers) trc.labels.push_back(m.name);
-  trc.rate = 60.0;
+  testing::SimulatedTrialOptions options;
+  options.frames = frames;
+  options.amplitude = amplitude;
+  options.noise = 0.001;
+  options.gap_period = gaps ? 23 : 0;
+  options.gap_marker_stride = 7;
+  MarkerTrajectories trc =
+      testing::SimulateMarkerTrial(model, markers, testing::GaitMotion{}, options, rng);
   trc.source_units = LengthUnit::kMillimetre;
-  trc.time.resize(frames);
-  trc.frame_numbers.resize(frames);
-  trc.positions.resize(frames, 3 * markers.size());
-  Data data(model);
-  for (int f = 0; f < frames; ++f) {
-    trc.time[f] = f / trc.rate;
-    trc.frame_numbers[f] = f + 1;
-    ComputeForwardKinematics(model, Pose(model, trc.time[f], amplitude), &data);
-    for (int m = 0; m < markers.size(); ++m) {
-      const Transform& A = data.pose[model.FindLink(markers.markers[m].link)];
-      const Vector3 w = A.p + A.R * markers.markers[m].offset;
-      // The model's world (z up) to the lab (y up): the inverse of (x, y, z) -> (x, -z, y).
-      Vector3 lab(w.x(), w.z(), -w.y());
-      for (int k = 0; k < 3; ++k) lab[k] += noise(*rng);
-      trc.positions.block<1, 3>(f, 3 * m) = lab.transpose();
-      if (gaps && (f + 7 * m) % 23 == 0) trc.positions.block<1, 3>(f, 3 * m).setConstant(NAN);
-    }
-  }
-  TrcWriteOptions options;
-  options.significant_digits = 7;  // 1 um at 1 m, below the noise
-  options.missing_as_empty = true;
-  WriteTrc(path, trc, options);
+  TrcWriteOptions write;
+  write.significant_digits = 7;  // 1 um at 1 m, below the noise
+  write.missing_as_empty = true;
+  WriteTrc(path, trc, write);
 }
 
 int Main(int argc, char** argv) {
