@@ -2,7 +2,7 @@
 
 #include <sstream>
 
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 #include "xml_util.h"
 
 namespace motid {

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 
 namespace motid {
 

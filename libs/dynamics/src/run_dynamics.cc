@@ -11,7 +11,7 @@
 #include "motid/io/csv.h"
 #include "motid/io/force_plates.h"
 #include "motid/io/opensim_table.h"
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 #include "motid/model/model_file.h"
 
 namespace motid {

@@ -6,7 +6,7 @@
 #include "motid/cmtm/kinematics.h"
 #include "motid/ident/coordinate_filter.h"
 #include "motid/io/units.h"
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 
 namespace motid {
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <system_error>
 
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 
 namespace motid::internal {
 namespace {

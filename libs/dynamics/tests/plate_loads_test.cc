@@ -4,7 +4,7 @@
 
 #include "motid/cmtm/kinematics.h"
 #include "motid/model/builders.h"
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 
 namespace motid {
 namespace {

@@ -7,7 +7,7 @@
 #include "motid/cmtm/external_wrenches.h"
 #include "motid/cmtm/kinematics.h"
 #include "motid/model/builders.h"
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 
 namespace motid {
 namespace {

@@ -1,4 +1,5 @@
 #include "motid/excite/design.h"
+#include "motid/model/coordinate_names.h"
 
 #include <algorithm>
 #include <chrono>
@@ -12,18 +13,10 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 
 namespace motid {
 namespace {
-
-std::vector<std::string> CoordinateNames(const Model& model) {
-  std::vector<std::string> names;
-  for (const Link& l : model.links())
-    for (int k = 0; k < l.nv; ++k)
-      names.push_back(l.nv == 1 ? l.joint_name : l.joint_name + "[" + std::to_string(k) + "]");
-  return names;
-}
 
 // criterion + penalties of the bounds.
 class Objective final : public ceres::FirstOrderFunction {

@@ -8,7 +8,7 @@
 #include <Eigen/SparseCore>
 #include <Eigen/SparseLU>
 
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 
 namespace motid {
 namespace {

@@ -6,7 +6,7 @@
 #include <random>
 
 #include "motid/ident/coordinate_filter.h"
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 
 namespace motid {
 namespace {

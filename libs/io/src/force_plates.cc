@@ -10,7 +10,7 @@
 
 #include <Eigen/Geometry>
 
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 
 namespace motid {
 namespace {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cctype>
 
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 
 namespace motid {
 

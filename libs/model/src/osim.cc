@@ -12,7 +12,7 @@
 #include <set>
 #include <sstream>
 
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 #include "osim_internal.h"
 
 namespace motid {

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 #include "osim_internal.h"
 
 namespace motid {

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <map>
 
-#include "motid/model/error.h"
+#include "motid/core/error.h"
 #include "motid/model/osim.h"
 #include "urdf_internal.h"
 
