@@ -19,11 +19,13 @@ add_library(motid_app STATIC
   render_command.cc
   identify_command.cc
   calibrate_command.cc
-  excite_command.cc)
+  excite_command.cc
+  dynamics_config.cc
+  dynamics_command.cc)
 target_include_directories(motid_app PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}"
                                             "${CMAKE_CURRENT_BINARY_DIR}/generated")
 target_link_libraries(motid_app PUBLIC
-  motid::cmtm motid::io motid::motion motid::viz motid::ident motid::calib motid::excite
+  motid::cmtm motid::io motid::motion motid::viz motid::ident motid::calib motid::excite motid::dynamics
   CLI11::CLI11 yaml-cpp PRIVATE motid_build_options)
 
 add_executable(motid main.cc)

@@ -9,6 +9,7 @@
 #include "calibrate_command.h"
 #include "common.h"
 #include "convert_command.h"
+#include "dynamics_command.h"
 #include "eval_command.h"
 #include "excite_command.h"
 #include "identify_command.h"
@@ -38,6 +39,8 @@ constexpr Subcommand kSubcommands[] = {
      &AddCalibrateCommand},
     {"excite", "an exciting trajectory for identification within the robot's limits",
      &AddExciteCommand},
+    {"dynamics", "joint moments, powers and root residuals of a measured trial (force plates)",
+     &AddDynamicsCommand},
 };
 
 void PrintError(std::string_view prefix, std::string_view message) {

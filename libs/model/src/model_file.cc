@@ -4,22 +4,21 @@
 #include <cctype>
 
 #include "motid/core/error.h"
+#include "motid/model/coordinate_names.h"
 
 namespace motid {
 
 namespace {
 
+// The names every motid table uses for a model's coordinates (CoordinateNames).
 std::vector<OsimCoordinate> UrdfCoordinates(const Model& model) {
+  const std::vector<std::string> names = CoordinateNames(model);
   std::vector<OsimCoordinate> out;
   for (const Link& l : model.links()) {
-    static const char* kSpherical[] = {"_x", "_y", "_z"};
-    static const char* kFree[] = {"_tx", "_ty", "_tz", "_rx", "_ry", "_rz"};
     for (int k = 0; k < l.nv; ++k) {
       OsimCoordinate c;
       c.index = l.idx_v + k;
-      c.name = l.joint_name;
-      if (l.nv == 3) c.name += kSpherical[k];
-      if (l.nv == 6) c.name += kFree[k];
+      c.name = names[static_cast<std::size_t>(c.index)];
       if (l.nv == 1) {
         c.range_min = l.limits.lower;
         c.range_max = l.limits.upper;

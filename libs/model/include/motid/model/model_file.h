@@ -18,9 +18,9 @@ struct ModelLoadOptions {
 /// A model with what its file says about coordinates and markers.
 struct LoadedModel {
   Model model;
-  /// One per entry of q, in q order. URDF: the joint name for 1-DOF joints, name_x/_y/_z for a
-  /// spherical joint's rotation vector and name_tx/_ty/_tz/_rx/_ry/_rz for a free joint; ranges
-  /// from the joint limits. OpenSim: the model's coordinates with their defaults and flags.
+  /// One per entry of q, in q order. URDF: CoordinateNames() (the joint name for 1-DOF joints,
+  /// "<joint>[k]" for coordinate k of a spherical or free joint, as motid's tables name them);
+  /// ranges from the joint limits. OpenSim: the model's coordinates with their defaults and flags.
   std::vector<OsimCoordinate> coordinates;
   /// The .osim marker set (link frame positions); empty for URDF.
   std::vector<OsimMarker> markers;

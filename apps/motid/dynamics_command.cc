@@ -1,0 +1,206 @@
+#include "dynamics_command.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "dynamics_config.h"
+#include "json_writer.h"
+#include "motid/core/atomic_file.h"
+#include "motid/io/opensim_table.h"
+#include "motid/viz/plot.h"
+
+namespace motid::app {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr std::string_view kName = "dynamics";
+
+struct DynamicsArgs {
+  CommonOptions common;
+  double lowpass_hz = 0.0;
+  bool lowpass_given = false;
+  std::string time;  // "T0,T1"
+};
+
+bool IsXml(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  return ext == ".xml";
+}
+
+TimeTable Table(const std::string& name, const VectorX& time,
+                const std::vector<std::string>& labels, const MatrixX& values) {
+  TimeTable t;
+  t.name = name;
+  t.time = time;
+  t.labels = labels;
+  t.values = values;
+  t.in_degrees = false;
+  return t;
+}
+
+std::vector<double> Column(const Eigen::Ref<const MatrixX>& m, int c) {
+  return std::vector<double>(m.col(c).data(), m.col(c).data() + m.rows());
+}
+
+void WriteOutputs(const fs::path& out, const DynamicsConfig& config, const DynamicsReport& report,
+                  double wall_time) {
+  const TrialDynamicsResult& r = report.result;
+  const std::vector<std::string> labels = r.ForceLabels();
+  std::vector<std::string> power_labels,
+      residual_labels = {"residual_fx", "residual_fy", "residual_fz",
+                         "residual_mx", "residual_my", "residual_mz"};
+  for (const std::string& c : r.coordinate_names) power_labels.push_back(c + "_power");
+  WriteOpenSimTable(out / "inverse_dynamics.sto", Table("Inverse Dynamics Generalized Forces",
+                                                        r.time, labels, r.generalized_forces));
+  WriteOpenSimTable(out / "joint_powers.sto",
+                    Table("Joint Powers", r.time, power_labels, r.powers));
+  MatrixX residuals(r.time.size(), 6);
+  residuals << r.residual_force, r.residual_moment;
+  WriteOpenSimTable(out / "residuals.sto",
+                    Table("Root Residuals", r.time, residual_labels, residuals));
+
+  // Moments (and forces) per coordinate, one panel each.
+  const std::vector<double> t(r.time.data(), r.time.data() + r.time.size());
+  std::vector<PlotPanel> panels;
+  for (std::size_t c = 0; c < labels.size(); ++c) {
+    PlotPanel p;
+    p.series.push_back(
+        {.label = "", .x = t, .y = Column(r.generalized_forces, static_cast<int>(c))});
+    p.options.title = r.coordinate_names[c];
+    p.options.x_label = "time [s]";
+    p.options.y_label = r.rotational[c] ? "moment [N m]" : "force [N]";
+    p.options.width = 420;
+    p.options.height = 280;
+    p.options.legend = LegendPosition::kNone;
+    panels.push_back(std::move(p));
+  }
+  WritePlotGrid((out / "moments.png").string(), panels, config.plot_columns,
+                "Generalized forces per coordinate");
+  std::vector<PlotPanel> residual_panels(2);
+  const char* axes[3] = {"x", "y", "z"};
+  for (int k = 0; k < 3; ++k) {
+    residual_panels[0].series.push_back(
+        {.label = std::string("F") + axes[k], .x = t, .y = Column(r.residual_force, k)});
+    residual_panels[1].series.push_back(
+        {.label = std::string("M") + axes[k], .x = t, .y = Column(r.residual_moment, k)});
+  }
+  residual_panels[0].options = {
+      .title = "Residual force at the root", .x_label = "time [s]", .y_label = "force [N]"};
+  residual_panels[1].options = {
+      .title = "Residual moment at the root", .x_label = "time [s]", .y_label = "moment [N m]"};
+  WritePlotGrid((out / "residuals.png").string(), residual_panels, 2,
+                "Root residuals (world axes)");
+
+  std::ostringstream s;
+  JsonWriter j(&s);
+  j.BeginObject();
+  j.Member("source", config.source);
+  j.Member("model", config.request.model.string());
+  j.Member("model_format", report.model_format);
+  j.Member("coordinates", config.request.coordinates.string());
+  j.Member("external_loads",
+           config.request.external_loads.empty()
+               ? (config.request.c3d.empty() ? std::string("none") : config.request.c3d.string())
+               : config.request.external_loads.string());
+  j.Key("plate_bodies");
+  j.BeginArray();
+  for (const std::string& b : report.plate_bodies) b.empty() ? j.Null() : j.String(b);
+  j.EndArray();
+  j.Member("lowpass_hz", config.request.trial.cutoff_hz);
+  j.Member("frames", static_cast<int>(r.time.size()));
+  j.Member("start_time_s", r.time.size() > 0 ? r.time[0] : 0.0);
+  j.Member("end_time_s", r.time.size() > 0 ? r.time[r.time.size() - 1] : 0.0);
+  j.Member("residual_force_rms_n", report.residual_force_rms);
+  j.Member("residual_moment_rms_nm", report.residual_moment_rms);
+  j.Member("residual_force_peak_n", report.residual_force_peak);
+  j.Member("residual_moment_peak_nm", report.residual_moment_peak);
+  j.Key("missing_coordinates");
+  j.BeginArray();
+  for (const std::string& m : r.missing_coordinates) j.String(m);
+  j.EndArray();
+  j.Member("wall_time_s", wall_time);
+  j.Member("frames_per_second", wall_time > 0 ? r.time.size() / wall_time : 0.0);
+  j.EndObject();
+  s << '\n';
+  WriteFileAtomically(out / "summary.json", s.str());
+}
+
+int Run(const DynamicsArgs& args) {
+  const auto start = std::chrono::steady_clock::now();
+  if (args.common.config_path.empty())
+    throw Error("a config is required: motid dynamics CONFIG.yaml|SETUP.xml [--out DIR]");
+  DynamicsConfig config;
+  if (IsXml(args.common.config_path)) {
+    config = ReadDynamicsSetup(args.common.config_path);
+  } else {
+    config = ReadDynamicsConfig(Config::Load(args.common.config_path));
+  }
+  if (args.lowpass_given) {
+    if (!std::isfinite(args.lowpass_hz)) throw Error("--lowpass-hz must be a finite number");
+    config.request.trial.cutoff_hz = args.lowpass_hz;
+  }
+  if (!args.time.empty()) {
+    const VectorX t = ParseNumberList(args.time, "--time");
+    CheckSize(t, 2, "--time", "start and end [s]");
+    if (!(t[0] <= t[1])) throw Error("--time: the start must not be after the end");
+    config.request.trial.start_time = t[0];
+    config.request.trial.end_time = t[1];
+  }
+  std::string why;
+  if (!config.request.IsValid(&why)) throw Error(args.common.config_path + ": " + why);
+  if (!args.common.out_dir.empty()) PrepareOutputDirectory(args.common.out_dir, "--out");
+
+  Progress(kName, "model " + config.request.model.string());
+  auto last = std::chrono::steady_clock::now();
+  config.request.trial.progress = [&last](int done, int total) {
+    const auto now = std::chrono::steady_clock::now();
+    if (done == total || now - last > std::chrono::seconds(2)) {
+      Progress(kName, std::to_string(done) + " of " + std::to_string(total) + " frames");
+      last = now;
+    }
+  };
+  const DynamicsReport report = RunDynamics(config.request);
+  for (const std::string& note : report.notes) Progress(kName, note);
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::ostringstream line;
+  line.precision(4);
+  line << report.result.time.size() << " frames; residual force RMS [N] "
+       << report.residual_force_rms.transpose() << ", moment RMS [N m] "
+       << report.residual_moment_rms.transpose();
+  Progress(kName, line.str());
+  if (args.common.out_dir.empty()) return kExitSuccess;
+  WriteOutputs(args.common.out_dir, config, report, wall);
+  Progress(kName, "wrote " + args.common.out_dir +
+                      ": inverse_dynamics.sto joint_powers.sto residuals.sto moments.png "
+                      "residuals.png summary.json");
+  return kExitSuccess;
+}
+
+}  // namespace
+
+SubcommandAction AddDynamicsCommand(CLI::App* command) {
+  auto args = std::make_shared<DynamicsArgs>();
+  AddCommonOptions(command, &args->common);
+  command->add_option_function<double>(
+      "--lowpass-hz",
+      [args](double v) {
+        args->lowpass_hz = v;
+        args->lowpass_given = true;
+      },
+      "low-pass cut-off of the coordinates [Hz]; negative: none");
+  command->add_option("--time", args->time, "time range T0,T1 [s]");
+  return [args] { return Run(*args); };
+}
+
+}  // namespace motid::app

@@ -1,0 +1,36 @@
+// The keys of `motid dynamics` (docs/apps.md): a YAML config, or OpenSim's
+// *_Setup_InverseDynamics.xml read as it is.
+#pragma once
+
+#include <string>
+
+#include "config.h"
+#include "motid/dynamics/run_dynamics.h"
+
+namespace motid::app {
+
+/// What `motid dynamics` runs and writes.
+struct DynamicsConfig {
+  DynamicsRequest request;
+  std::string source;  ///< the config or setup file, for the summary
+  int plot_columns = 4;
+};
+
+/// Reads a YAML config:
+///   model: subject.osim            # .osim or .urdf (relative to the config's project root)
+///   coordinates: walk_ik.mot       # .mot/.sto/.csv; degrees or radians as the file says
+///   coordinates_in_degrees: yes    # only when the file does not say
+///   time: [0.5, 1.6]               # optional time range [s]
+///   lowpass_hz: 6                  # coordinate low-pass cut-off; negative: none (default 6)
+///   external_loads: walk_grf.xml   # OpenSim ExternalLoads file, or:
+///   force_plates:                  # the plates of a C3D file
+///     file: trial.c3d
+///     bodies: [auto, auto]         # per plate: a body, auto or none (default: all auto)
+///     feet: [calcn_r, calcn_l]     # candidates of auto (default)
+///     threshold_n: 20              # below it a plate carries no load
+DynamicsConfig ReadDynamicsConfig(const Config& config);
+
+/// The same from an OpenSim inverse-dynamics setup file (paths relative to it).
+DynamicsConfig ReadDynamicsSetup(const std::string& path);
+
+}  // namespace motid::app
