@@ -63,17 +63,16 @@ struct Frame {
   Data d;
   VectorX r;
   MatrixX J;
+  VectorX zero;                // nv zeros (qd = qdd = 0)
+  std::vector<int> column_of;  // coordinate -> column of J, -1 when locked
 
   double Evaluate(const VectorX& q, const Eigen::Ref<const VectorX>& y, bool jacobian) {
     const Model& model = *p.model;
-    const int nv = model.nv(), M = static_cast<int>(p.marker_names.size());
-    const VectorX zero = VectorX::Zero(nv);
+    const int M = static_cast<int>(p.marker_names.size());
     ComputeJacobianTerms(model, q, zero, zero, JacobianTermsKind::kKinematics, &d);
     const int rows = 3 * M + static_cast<int>(p.tasks.size());
     r.setZero(rows);
     if (jacobian) J.setZero(rows, static_cast<int>(free.size()));
-    std::vector<int> column_of(nv, -1);
-    for (std::size_t k = 0; k < free.size(); ++k) column_of[free[k]] = static_cast<int>(k);
     for (int m = 0; m < M; ++m) {
       const int col = marker_column[m];
       if (col < 0) continue;
@@ -125,7 +124,9 @@ ModelIkResult SolveModelIk(const ModelIkProblem& p, const MarkerTrajectories& ma
   out.q.resize(frames.size(), nv);
   out.marker_rms.resize(frames.size());
   out.marker_max.resize(frames.size());
-  Frame frame{p, marker_column, free, Data(model), {}, {}};
+  Frame frame{
+      p, marker_column, free, Data(model), {}, {}, VectorX::Zero(nv), std::vector<int>(nv, -1)};
+  for (std::size_t k = 0; k < free.size(); ++k) frame.column_of[free[k]] = static_cast<int>(k);
   VectorX q = p.start.cwiseMax(p.lower).cwiseMin(p.upper);
   const int n = static_cast<int>(free.size());
   for (std::size_t i = 0; i < frames.size(); ++i) {
@@ -171,6 +172,22 @@ ModelIkResult SolveModelIk(const ModelIkProblem& p, const MarkerTrajectories& ma
     out.marker_max[i] = worst;
   }
   return out;
+}
+
+TimeTable IkCoordinatesTable(const OsimModel& model, const ModelIkResult& result) {
+  TimeTable t;
+  t.name = "Coordinates";
+  t.time = result.time;
+  t.in_degrees = true;
+  const std::vector<bool> angular = AngularCoordinates(model.model);
+  t.values.resize(result.q.rows(), static_cast<int>(model.coordinates.size()));
+  for (std::size_t k = 0; k < model.coordinates.size(); ++k) {
+    const OsimCoordinate& c = model.coordinates[k];
+    t.labels.push_back(c.name);
+    const double scale = angular[c.index] ? 180.0 / M_PI : 1.0;
+    t.values.col(static_cast<int>(k)) = scale * result.q.col(c.index);
+  }
+  return t;
 }
 
 }  // namespace motid

@@ -20,6 +20,7 @@
 #include "motid/io/trc.h"
 #include "motid/model/osim.h"
 #include "motid/model/osim_ik_setup.h"
+#include "motid/testing/shared_data.h"
 
 namespace motid {
 namespace {
@@ -27,17 +28,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::optional<fs::path> SharedDir() {
-  fs::path dir;
-  if (const char* shared = std::getenv("MOTID_SHARED"); shared && *shared)
-    dir = shared;
-  else if (const char* source = std::getenv("MOTID_SOURCE_DIR"); source && *source)
-    dir = fs::path(source) / ".." / "shared";
-  else
-    return std::nullopt;
-  dir /= "data/mocap/opensim-gait2354-subject01";
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec)) return std::nullopt;
-  return dir;
+  return testing::SharedPath("data/mocap/opensim-gait2354-subject01");
 }
 
 TEST(ModelIk, Subject01Walk1MatchesOpenSim) {
@@ -94,6 +85,15 @@ TEST(ModelIk, Subject01Walk1MatchesOpenSim) {
   }
   EXPECT_EQ(f, ik.marker_rms.size());
   std::cout << "per-frame marker RMS within " << worst * 1e3 << " mm of OpenSim's\n";
+  // The .mot table as OpenSim writes it: same labels, degrees.
+  const TimeTable mot = IkCoordinatesTable(model, ik);
+  EXPECT_TRUE(mot.in_degrees);
+  for (const OsimCoordinate& c : model.coordinates) {
+    const int a = mot.Find(c.name), b = ref.Find(c.name);
+    ASSERT_GE(a, 0);
+    const double tol = angular[c.index] ? 0.5 : 1e-3;
+    EXPECT_LT((mot.values.col(a) - ref.values.col(b)).cwiseAbs().maxCoeff(), tol) << c.name;
+  }
   std::cout << ik.q.rows() << " frames in " << seconds << " s (" << ik.q.rows() / seconds
             << " frames/s); marker RMS " << ik.marker_rms.minCoeff() * 1e3 << " - "
             << ik.marker_rms.maxCoeff() * 1e3 << " mm\n";

@@ -1,7 +1,8 @@
-// The coupled joint (OpenSim CustomJoint) in kinematics, inverse dynamics and every Sec. IV
-// Jacobian: against forward-mode automatic differentiation of an independent recursion (the joint
-// as a chain of its elementary axes), central differences, the paper's block form, and the
-// revolute and prismatic joints that linear functions reduce it to.
+// The coupled joint (OpenSim CustomJoint): inverse dynamics against an independent recursion (the
+// joint as a chain of its elementary axes), its motion against differences in time, the revolute
+// and prismatic joints that linear functions reduce it to, and no allocation. The Jacobian tests
+// of jacobians_test.cc run on the coupled test models too (automatic differentiation of that
+// recursion, central differences, the paper's block form).
 #include <gtest/gtest.h>
 
 #include <random>
@@ -15,6 +16,7 @@
 #include "motid/testing/malloc_counter.h"
 #include "motid/testing/random_state.h"
 #include "motid/testing/templated_rnea.h"
+#include "motid/testing/test_models.h"
 
 namespace motid {
 namespace {
@@ -22,46 +24,13 @@ namespace {
 using testing::CentralDifference;
 using testing::MaxError;
 
-bool HasCoupled(const Model& m) {
-  for (int i = 0; i < m.num_links(); ++i)
-    if (m.joint_type(i) == JointType::kCoupled) return true;
-  return false;
-}
-
-// Random trees mixing coupled joints with every other type; odd seeds with a free base; one chain
-// of coupled joints only and one coupled root.
-std::vector<Model> CoupledModels() {
-  std::vector<Model> models;
-  for (int seed = 1; models.size() < 12; ++seed) {
-    Model m = MakeRandomTree(
-        4 + seed % 5, 100 + seed,
-        {.free_base = seed % 2 == 1, .allow_fixed = seed % 3 == 0, .allow_coupled = true});
-    if (HasCoupled(m)) models.push_back(std::move(m));
-  }
-  ModelBuilder b("coupled_chain");
-  const SpatialInertia I(1.2, Vector3(0.1, -0.05, 0.2), Vector3(0.03, 0.02, 0.04).asDiagonal());
-  int p = -1;
-  for (int k = 0; k < 4; ++k)
-    p = b.AddLink("c" + std::to_string(k), p, RandomCoupledJoint(1 + (2 * k + 1) % 6, 7 + k),
-                  Transform(ExpSO3(Vector3(0.2 * k, -0.1, 0.3)), Vector3(0.1, 0.0, 0.25)), I);
-  b.AddLink("branch", 1, RevoluteJoint{Vector3(0, 1, 0)},
-            Transform(Matrix3::Identity(), Vector3(0.0, 0.2, 0.0)), I);
-  models.push_back(b.Finalize().WithGravity(Vector3(0.5, -0.3, -9.81)));
-  return models;
-}
-
-VectorX Stack(const testing::State& s) {
-  VectorX x(3 * s.q.size());
-  x << s.q, s.qd, s.qdd;
-  return x;
-}
-
 TEST(CoupledJoint, TestModelsContainCoupledJoints) {
-  for (const Model& m : CoupledModels()) EXPECT_TRUE(HasCoupled(m)) << m.name();
+  for (const Model& m : testing::CoupledTestModels())
+    EXPECT_TRUE(testing::HasCoupledJoint(m)) << m.name();
 }
 
 TEST(CoupledJoint, InverseDynamicsMatchesIndependentRecursion) {
-  for (const Model& model : CoupledModels()) {
+  for (const Model& model : testing::CoupledTestModels()) {
     const testing::State s = testing::RandomState(model, 11);
     Data d(model);
     const VectorX tau = ComputeInverseDynamics(model, s.q, s.qd, s.qdd, &d);
@@ -112,116 +81,6 @@ TEST(CoupledJoint, MotionIsTheDerivativeOfTheTransform) {
   }
 }
 
-TEST(CoupledJoint, TorqueJacobianMatchesAutoDiffAndFiniteDifferences) {
-  for (const Model& model : CoupledModels()) {
-    const testing::State s = testing::RandomState(model, 12);
-    const int nv = model.nv();
-    Data d(model), work(model);
-    ComputeJacobianTerms(model, s.q, s.qd, s.qdd, JacobianTermsKind::kDynamics, &d);
-    MatrixX full(nv, 3 * nv);
-    GetTorqueJacobian(model, &d, JacobianVariables::kCoordinates, full);
-    const MatrixX ad = testing::TorqueJacobianAutoDiff(model, s.q, s.qd, s.qdd);
-    const MatrixX fd = CentralDifference(
-        [&](const VectorX& x) {
-          return VectorX(
-              ComputeInverseDynamics(model, x.head(nv), x.segment(nv, nv), x.tail(nv), &work));
-        },
-        Stack(s), 1e-6);
-    EXPECT_LT(MaxError(full, ad), 1e-10) << model.name();
-    EXPECT_LT(MaxError(full, fd), 1e-6) << model.name();
-    for (int j = 0; j < model.num_links(); ++j) {
-      const Link& L = model.link(j);
-      if (L.nv == 0) continue;
-      MatrixX rows(L.nv, 3 * nv);
-      GetTorqueJacobianRows(model, d, j, JacobianVariables::kCoordinates, rows);
-      EXPECT_LT(MaxError(rows, full.middleRows(L.idx_v, L.nv)), 1e-12) << model.name() << " " << j;
-    }
-    const VectorX g = testing::RandomState(model, 13).qd;
-    for (const JacobianVariables vars :
-         {JacobianVariables::kTangent, JacobianVariables::kCoordinates}) {
-      MatrixX J(nv, 3 * nv);
-      GetTorqueJacobian(model, &d, vars, J);
-      VectorX out(3 * nv);
-      GetTorqueJacobianTransposeProduct(model, &d, g, vars, out);
-      EXPECT_LT(MaxError(out.transpose(), g.transpose() * J), 1e-12) << model.name();
-    }
-  }
-}
-
-TEST(CoupledJoint, ForceJacobiansMatchFiniteDifferences) {
-  for (const Model& model : CoupledModels()) {
-    const testing::State s = testing::RandomState(model, 14);
-    const int nv = model.nv();
-    Data d(model), work(model);
-    ComputeJacobianTerms(model, s.q, s.qd, s.qdd, JacobianTermsKind::kDynamics, &d);
-    for (int j = 0; j < model.num_links(); ++j) {
-      MatrixX N(6, 3 * nv), L(6, 3 * nv);
-      GetJointForceJacobian(model, d, j, JacobianVariables::kCoordinates, N);
-      GetLinkForceJacobian(model, d, j, JacobianVariables::kCoordinates, L);
-      auto run = [&](const VectorX& x) {
-        ComputeInverseDynamics(model, x.head(nv), x.segment(nv, nv), x.tail(nv), &work);
-      };
-      const MatrixX fdN = CentralDifference(
-          [&](const VectorX& x) {
-            run(x);
-            return VectorX(work.f_joint[j]);
-          },
-          Stack(s), 1e-6);
-      const MatrixX fdL = CentralDifference(
-          [&](const VectorX& x) {
-            run(x);
-            return VectorX(work.f[j]);
-          },
-          Stack(s), 1e-6);
-      EXPECT_LT(MaxError(N, fdN), 1e-6) << model.name() << " joint " << j;
-      EXPECT_LT(MaxError(L, fdL), 1e-6) << model.name() << " link " << j;
-    }
-  }
-}
-
-Vector6 PoseDifference(const Transform& A0, const Transform& A) {
-  const Transform D = A0.Inverse() * A;
-  Vector6 x;
-  x << D.p, LogSO3(D.R);
-  return x;
-}
-
-TEST(CoupledJoint, LinkMotionJacobianMatchesFiniteDifferencesAndAppendixB) {
-  for (const Model& model : CoupledModels()) {
-    const testing::State s = testing::RandomState(model, 15);
-    const int nv = model.nv();
-    for (const JacobianTermsKind kind :
-         {JacobianTermsKind::kKinematics, JacobianTermsKind::kDynamics}) {
-      Data d(model), work(model);
-      ComputeJacobianTerms(model, s.q, s.qd, s.qdd, kind, &d);
-      for (int j = 0; j < model.num_links(); ++j) {
-        MatrixX J(18, 3 * nv), Jt(18, 3 * nv);
-        GetLinkMotionJacobian(model, d, j, JacobianVariables::kCoordinates, J);
-        const Transform A0 = d.pose[j];
-        const MatrixX fd = CentralDifference(
-            [&](const VectorX& x) {
-              ComputeJacobianTerms(model, x.head(nv), x.segment(nv, nv), x.tail(nv), kind, &work);
-              VectorX y(18);
-              y << PoseDifference(A0, work.pose[j]), work.v[j], work.vdot[j];
-              return y;
-            },
-            Stack(s), 1e-6);
-        EXPECT_LT(MaxError(J, fd), 1e-6) << model.name() << " link " << j;
-        GetLinkMotionJacobian(model, d, j, JacobianVariables::kTangent, Jt);
-        for (int k = 0; k < model.num_links(); ++k) {
-          const Link& L = model.link(k);
-          const MatrixX block = LinkMotionJacobianBlock(model, d, j, k);
-          for (int b = 0; b < 3; ++b)
-            EXPECT_LT(
-                MaxError(Jt.middleCols(b * nv + L.idx_v, L.nv), block.middleCols(b * L.nv, L.nv)),
-                1e-12)
-                << model.name() << " j " << j << " k " << k;
-        }
-      }
-    }
-  }
-}
-
 // A coupled joint whose functions are f = q on one axis per coordinate is the chain of revolute
 // and prismatic joints it describes (translations first, along parent axes; then rotations).
 TEST(CoupledJoint, LinearFunctionsEqualRevoluteAndPrismaticJoints) {
@@ -248,11 +107,11 @@ TEST(CoupledJoint, LinearFunctionsEqualRevoluteAndPrismaticJoints) {
   ModelBuilder be("elementary");
   int p = -1;
   for (int k = 3; k < 6; ++k)
-    p = be.AddLink("t" + std::to_string(k), p, PrismaticJoint{ax[k]}, k == 3 ? place : Transform(),
-                   SpatialInertia());
+    p = be.AddLink(std::string(1, 't').append(std::to_string(k)), p, PrismaticJoint{ax[k]},
+                   k == 3 ? place : Transform(), SpatialInertia());
   for (int k = 0; k < 3; ++k)
-    p = be.AddLink(k == 2 ? "pelvis" : "r" + std::to_string(k), p, RevoluteJoint{ax[k]},
-                   Transform(), k == 2 ? I : SpatialInertia());
+    p = be.AddLink(k == 2 ? std::string("pelvis") : std::string(1, 'r').append(std::to_string(k)),
+                   p, RevoluteJoint{ax[k]}, Transform(), k == 2 ? I : SpatialInertia());
   be.AddLink("shank", p, RevoluteJoint{Vector3(0, 1, 0)}, knee, I2);
   const Model elementary = be.Finalize();
   // q_coupled = [r0 r1 r2 t3 t4 t5 k]; q_elementary = [t3 t4 t5 r0 r1 r2 k'] with k' = 2k + 0.1.
@@ -288,7 +147,7 @@ TEST(CoupledJoint, LinearFunctionsEqualRevoluteAndPrismaticJoints) {
 
 #if MOTID_MALLOC_COUNTER_AVAILABLE
 TEST(CoupledJoint, HotPathsDoNotAllocate) {
-  const Model model = CoupledModels().back();
+  const Model model = testing::CoupledTestModels().back();
   const testing::State s = testing::RandomState(model, 1);
   const int nv = model.nv();
   Data d(model);

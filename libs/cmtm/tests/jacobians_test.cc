@@ -13,6 +13,7 @@
 #include "motid/testing/malloc_counter.h"
 #include "motid/testing/random_state.h"
 #include "motid/testing/templated_rnea.h"
+#include "motid/testing/test_models.h"
 
 namespace motid {
 namespace {
@@ -23,7 +24,7 @@ using testing::MaxError;
 constexpr int kSeeds = 24;
 
 // Random trees with every joint type; odd seeds with a free base. Seed 3 forces a spherical joint
-// that is not at the root; the humanoid and the paper's arm join the set.
+// that is not at the root; the humanoid, the paper's arm and the coupled-joint trees join the set.
 std::vector<Model> TestModels() {
   std::vector<Model> models;
   for (int seed = 1; seed <= kSeeds; ++seed)
@@ -42,6 +43,7 @@ std::vector<Model> TestModels() {
   models.push_back(b.Finalize());
   models.push_back(MakeSpherical5Arm().WithGravity(Vector3(0.3, -0.2, -9.81)));
   models.push_back(MakeHumanoid());
+  for (Model& m : testing::CoupledTestModels()) models.push_back(std::move(m));
   return models;
 }
 

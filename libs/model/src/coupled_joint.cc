@@ -266,28 +266,36 @@ void JointKinematics(const CoupledJoint& joint, const T* q, M3<T>* R, V3<T>* p, 
 
 }  // namespace
 
-Transform CoupledJointTransform(const CoupledJoint& joint, const double* q) {
+namespace {
+
+// Pose and K(q) at q, in Eigen types.
+void Evaluate(const CoupledJoint& joint, const double* q, Transform* T, Matrix6* K) {
   M3<double> R;
   V3<double> p;
-  double K[6][6];
-  JointKinematics(joint, q, &R, &p, K);
-  Transform T;
+  double k[6][6];
+  JointKinematics(joint, q, &R, &p, k);
   for (int r = 0; r < 3; ++r) {
-    T.p[r] = p[r];
-    for (int c = 0; c < 3; ++c) T.R(r, c) = R[3 * r + c];
+    T->p[r] = p[r];
+    for (int c = 0; c < 3; ++c) T->R(r, c) = R[3 * r + c];
   }
+  for (int r = 0; r < 6; ++r)
+    for (int c = 0; c < 6; ++c) (*K)(r, c) = k[r][c];
+}
+
+}  // namespace
+
+Transform CoupledJointTransform(const CoupledJoint& joint, const double* q) {
+  Transform T;
+  Matrix6 K;
+  Evaluate(joint, q, &T, &K);
   return T;
 }
 
 Matrix6 CoupledJointSubspace(const CoupledJoint& joint, const double* q) {
-  M3<double> R;
-  V3<double> p;
-  double K[6][6];
-  JointKinematics(joint, q, &R, &p, K);
-  Matrix6 out;
-  for (int r = 0; r < 6; ++r)
-    for (int c = 0; c < 6; ++c) out(r, c) = K[r][c];
-  return out;
+  Transform T;
+  Matrix6 K;
+  Evaluate(joint, q, &T, &K);
+  return K;
 }
 
 void ComputeCoupledJointMotion(const CoupledJoint& joint, const double* q, const double* qd,

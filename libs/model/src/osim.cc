@@ -92,8 +92,7 @@ bool IsZeroConstant(const CoupledFunction& f) {
 bool IsIdentity(const CoupledFunction& f) {
   if (f.stages.size() != 1 || f.stages[0].degree != 1 || !f.stages[0].breaks.empty()) return false;
   const PiecewisePolynomial& p = f.stages[0];
-  return p.coefficients[0] + p.origins[0] * 0.0 == 0.0 && p.origins[0] == 0.0 &&
-         p.coefficients[1] * f.scale == 1.0;
+  return p.origins[0] == 0.0 && p.coefficients[0] == 0.0 && p.coefficients[1] * f.scale == 1.0;
 }
 
 // The simplest Joint for a spatial transform: revolute, prismatic or fixed where it is one.

@@ -24,6 +24,7 @@
 #include "motid/model/osim.h"
 #include "motid/spatial/so3.h"
 #include "motid/testing/random_state.h"
+#include "motid/testing/shared_data.h"
 
 namespace motid {
 namespace {
@@ -31,17 +32,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::optional<fs::path> SharedFile(const std::string& relative) {
-  fs::path dir;
-  if (const char* shared = std::getenv("MOTID_SHARED"); shared && *shared)
-    dir = shared;
-  else if (const char* source = std::getenv("MOTID_SOURCE_DIR"); source && *source)
-    dir = fs::path(source) / ".." / "shared";
-  else
-    return std::nullopt;
-  std::error_code ec;
-  const fs::path p = dir / relative;
-  if (!fs::is_regular_file(p, ec)) return std::nullopt;
-  return p;
+  return testing::SharedPath(relative);
 }
 
 #define SHARED_FILE_OR_SKIP(var, relative)                                                 \
@@ -418,8 +409,8 @@ TEST(Osim, WriterRefusesWhatOpenSimCannotHold) {
 }
 
 TEST(LoadModel, DispatchesOnTheExtensionCaseInsensitively) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("motid_load_model_" + std::to_string(::getpid()));
+  const fs::path dir = fs::temp_directory_path() /
+                       (std::string("motid_load_model_").append(std::to_string(::getpid())));
   fs::create_directories(dir);
   const OsimModel m = ParseOsim(Document("<PinJoint name=\"j\">" + Frames() + "<coordinates>" +
                                          Coordinate("knee") + "</coordinates></PinJoint>"),

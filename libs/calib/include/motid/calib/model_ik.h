@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "motid/io/marker_trajectories.h"
+#include "motid/io/time_table.h"
 #include "motid/model/model.h"
 #include "motid/model/osim.h"
 #include "motid/model/osim_ik_setup.h"
@@ -19,7 +20,7 @@ namespace motid {
 /// over the free coordinates (not locked), lower <= q <= upper for clamped ones, over the markers
 /// observed in the frame.
 struct ModelIkProblem {
-  const Model* model = nullptr;
+  const Model* model = nullptr;           ///< not owned: the OsimModel given to MakeModelIkProblem
   std::vector<std::string> marker_names;  ///< the weighted markers (w > 0) found in the model
   std::vector<int> marker_link;
   std::vector<Vector3> marker_location;  ///< in the link frame [m]
@@ -56,5 +57,10 @@ struct ModelIkResult {
 /// with analytical marker Jacobians.
 ModelIkResult SolveModelIk(const ModelIkProblem& problem, const MarkerTrajectories& markers,
                            double t0, double t1, const ModelIkOptions& options = {});
+
+/// The solution as OpenSim writes IK results: a "Coordinates" table with the model's coordinate
+/// names, angles in degrees (inDegrees=yes), lengths in metres; write it with
+/// WriteOpenSimTable() as a .mot.
+TimeTable IkCoordinatesTable(const OsimModel& model, const ModelIkResult& result);
 
 }  // namespace motid
