@@ -27,10 +27,10 @@ if(MOTID_BUILD_TESTS)
     DEPS motid::model motid::cmtm motid::test_support)
   target_compile_definitions(model_urdf_test PRIVATE MOTID_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../data")
 
-  # The .osim reader (forward kinematics through motid::cmtm).
+  # The .osim reader (forward kinematics through motid::cmtm, OpenSim tables through motid::io).
   motid_add_test(model_osim_test
     SOURCES tests/osim_test.cc
-    DEPS motid::model motid::cmtm motid::test_support)
+    DEPS motid::model motid::cmtm motid::io motid::test_support)
   target_compile_definitions(model_osim_test PRIVATE MOTID_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../data")
 
   # The bundled skeleton against an OpenSim forward kinematics of the .osim (read with TinyXML).

@@ -18,6 +18,7 @@
 
 #include "motid/cmtm/inverse_dynamics.h"
 #include "motid/cmtm/kinematics.h"
+#include "motid/io/opensim_table.h"
 #include "motid/model/builders.h"
 #include "motid/model/error.h"
 #include "motid/model/model_file.h"
@@ -44,20 +45,11 @@ std::optional<fs::path> SharedFile(const std::string& relative) {
 
 constexpr char kSubject01[] = "data/mocap/opensim-gait2354-subject01/";
 
-// A one-row .mot/.sto table: column name -> value.
+// The first row of a .mot/.sto table: column name -> value.
 std::map<std::string, double> ReadOneRow(const fs::path& path) {
-  std::ifstream in(path);
-  std::string line;
-  while (std::getline(in, line) && line.rfind("endheader", 0) != 0) {
-  }
-  std::getline(in, line);
-  std::vector<std::string> names;
-  std::istringstream h(line);
-  for (std::string s; h >> s;) names.push_back(s);
-  std::getline(in, line);
-  std::istringstream v(line);
+  const TimeTable t = ReadOpenSimTable(path);
   std::map<std::string, double> row;
-  for (const std::string& n : names) v >> row[n];
+  for (int c = 0; c < t.num_columns(); ++c) row[t.labels[c]] = t.values(0, c);
   return row;
 }
 
