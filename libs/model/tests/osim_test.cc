@@ -18,12 +18,14 @@
 
 #include "motid/cmtm/inverse_dynamics.h"
 #include "motid/cmtm/kinematics.h"
+#include "motid/io/opensim_table.h"
 #include "motid/model/builders.h"
 #include "motid/core/error.h"
 #include "motid/model/model_file.h"
 #include "motid/model/osim.h"
 #include "motid/spatial/so3.h"
 #include "motid/testing/random_state.h"
+#include "motid/testing/shared_data.h"
 
 namespace motid {
 namespace {
@@ -31,17 +33,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::optional<fs::path> SharedFile(const std::string& relative) {
-  fs::path dir;
-  if (const char* shared = std::getenv("MOTID_SHARED"); shared && *shared)
-    dir = shared;
-  else if (const char* source = std::getenv("MOTID_SOURCE_DIR"); source && *source)
-    dir = fs::path(source) / ".." / "shared";
-  else
-    return std::nullopt;
-  std::error_code ec;
-  const fs::path p = dir / relative;
-  if (!fs::is_regular_file(p, ec)) return std::nullopt;
-  return p;
+  return testing::SharedPath(relative);
 }
 
 #define SHARED_FILE_OR_SKIP(var, relative)                                                 \
@@ -53,20 +45,11 @@ std::optional<fs::path> SharedFile(const std::string& relative) {
 
 constexpr char kSubject01[] = "data/mocap/opensim-gait2354-subject01/";
 
-// A one-row .mot/.sto table: column name -> value.
+// The first row of a .mot/.sto table: column name -> value.
 std::map<std::string, double> ReadOneRow(const fs::path& path) {
-  std::ifstream in(path);
-  std::string line;
-  while (std::getline(in, line) && line.rfind("endheader", 0) != 0) {
-  }
-  std::getline(in, line);
-  std::vector<std::string> names;
-  std::istringstream h(line);
-  for (std::string s; h >> s;) names.push_back(s);
-  std::getline(in, line);
-  std::istringstream v(line);
+  const TimeTable t = ReadOpenSimTable(path);
   std::map<std::string, double> row;
-  for (const std::string& n : names) v >> row[n];
+  for (int c = 0; c < t.num_columns(); ++c) row[t.labels[c]] = t.values(0, c);
   return row;
 }
 
@@ -418,8 +401,8 @@ TEST(Osim, WriterRefusesWhatOpenSimCannotHold) {
 }
 
 TEST(LoadModel, DispatchesOnTheExtensionCaseInsensitively) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("motid_load_model_" + std::to_string(::getpid()));
+  const fs::path dir = fs::temp_directory_path() /
+                       (std::string("motid_load_model_").append(std::to_string(::getpid())));
   fs::create_directories(dir);
   const OsimModel m = ParseOsim(Document("<PinJoint name=\"j\">" + Frames() + "<coordinates>" +
                                          Coordinate("knee") + "</coordinates></PinJoint>"),
