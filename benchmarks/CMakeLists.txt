@@ -3,7 +3,7 @@
 motid_add_benchmark(dynamics_benchmark SOURCES dynamics_benchmark.cc
   DEPS motid::cmtm motid::test_support motid::kdl_support)
 motid_add_benchmark(jacobians_benchmark SOURCES jacobians_benchmark.cc
-  DEPS motid::cmtm motid::test_support motid::kdl_support motid::autodiff_support)
+  DEPS motid::cmtm motid::ident motid::test_support motid::kdl_support motid::autodiff_support)
 if(TARGET motid_viz)
   find_package(yaml-cpp REQUIRED)
   add_executable(jacobians_report jacobians_report.cc)

@@ -8,6 +8,8 @@
 #include "motid/cmtm/classical_derivatives.h"
 #include "motid/cmtm/inverse_dynamics.h"
 #include "motid/cmtm/jacobians.h"
+#include "motid/cmtm/kinematics.h"
+#include "motid/ident/regressor.h"
 #include "motid/model/builders.h"
 #include "motid/testing/kdl_chain.h"
 #include "motid/testing/random_state.h"
@@ -107,6 +109,67 @@ void BM_TorqueJacobianFull(benchmark::State& st) {
   st.SetLabel(model.name());
 }
 
+// The spherical arm of Sec. V against the serial chain with the same nv (Arg 5: the arm of 5
+// spherical joints, Arg 15: a chain of 15 revolute joints), and the inertial regressor against
+// inverse dynamics (Arg 0: the humanoid-like tree, Arg 5: the arm).
+Model ComparisonModel(int code) {
+  if (code == 5) return MakeSpherical5Arm();
+  return BenchmarkModel(code);
+}
+
+void BM_CompareInverseDynamics(benchmark::State& st) {
+  const Model model = ComparisonModel(st.range(0));
+  const testing::State s = testing::RandomState(model, 1);
+  Data data(model);
+  for (auto _ : st) {
+    ComputeInverseDynamics(model, s.q, s.qd, s.qdd, &data);
+    benchmark::DoNotOptimize(data.tau.data());
+  }
+  st.SetLabel(model.name());
+}
+
+// Forward kinematics with velocities and accelerations (Eqs. 46, 48).
+void BM_CompareForwardKinematics(benchmark::State& st) {
+  const Model model = ComparisonModel(st.range(0));
+  const testing::State s = testing::RandomState(model, 1);
+  Data data(model);
+  for (auto _ : st) {
+    ComputeForwardKinematics(model, s.q, s.qd, s.qdd, &data);
+    benchmark::DoNotOptimize(data.vdot.back().data());
+  }
+  st.SetLabel(model.name());
+}
+
+void CompareTorqueJacobianFull(benchmark::State& st, JacobianVariables vars) {
+  const Model model = ComparisonModel(st.range(0));
+  const testing::State s = testing::RandomState(model, 1);
+  Data data(model);
+  MatrixX J(model.nv(), 3 * model.nv());
+  for (auto _ : st) {
+    ComputeJacobianTerms(model, s.q, s.qd, s.qdd, JacobianTermsKind::kDynamics, &data);
+    GetTorqueJacobian(model, &data, vars, J);
+    benchmark::DoNotOptimize(J.data());
+  }
+  st.SetLabel(model.name());
+}
+void BM_CompareTorqueJacobianFull(benchmark::State& st) {
+  CompareTorqueJacobianFull(st, JacobianVariables::kCoordinates);
+}
+void BM_CompareTorqueJacobianFullTangent(benchmark::State& st) {
+  CompareTorqueJacobianFull(st, JacobianVariables::kTangent);
+}
+
+void BM_Regressor(benchmark::State& st) {
+  const Model model = ComparisonModel(st.range(0));
+  const testing::State s = testing::RandomState(model, 1);
+  RegressorData data(model, RegressorOptions{});
+  for (auto _ : st) {
+    ComputeRegressor(model, s.q, s.qd, s.qdd, &data);
+    benchmark::DoNotOptimize(data.Y.data());
+  }
+  st.SetLabel(model.name());
+}
+
 #define MOTID_FIG2_SIZES Arg(5)->Arg(10)->Arg(20)->Arg(50)->Arg(100)->Arg(200)->Arg(400)
 BENCHMARK(BM_InverseDynamics)->MOTID_FIG2_SIZES->Arg(25)->Arg(0);
 BENCHMARK(BM_InverseDynamicsKdl)->MOTID_FIG2_SIZES->Arg(25);
@@ -116,6 +179,11 @@ BENCHMARK(BM_TorqueRowFiniteDifference)->MOTID_FIG2_SIZES;
 BENCHMARK(BM_TorqueRowAutoDiff)->MOTID_FIG2_SIZES;
 BENCHMARK(BM_JacobianTerms)->Arg(25)->Arg(50)->Arg(100)->Arg(200)->Arg(0);
 BENCHMARK(BM_TorqueJacobianFull)->Arg(25)->Arg(50)->Arg(100)->Arg(200)->Arg(0);
+BENCHMARK(BM_CompareInverseDynamics)->Arg(5)->Arg(15)->Arg(0);
+BENCHMARK(BM_CompareForwardKinematics)->Arg(5)->Arg(15);
+BENCHMARK(BM_CompareTorqueJacobianFull)->Arg(5)->Arg(15);
+BENCHMARK(BM_CompareTorqueJacobianFullTangent)->Arg(5)->Arg(15);
+BENCHMARK(BM_Regressor)->Arg(5)->Arg(0);
 
 }  // namespace
 }  // namespace motid

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <string>
@@ -51,6 +52,14 @@ double Slope(const std::map<int, double>& series) {
   }
   if (m < 2) return NAN;
   return (m * sxy - sx * sy) / (m * sxx - sx * sx);
+}
+
+// The time of method at N [ns], NaN when it was not run.
+double Time(const Table& t, const std::string& method, int n) {
+  const auto m = t.find(method);
+  if (m == t.end()) return NAN;
+  const auto x = m->second.find(n);
+  return x == m->second.end() ? NAN : x->second;
 }
 
 double Ratio(const Table& t, const std::string& a, const std::string& b, int n) {
@@ -177,7 +186,24 @@ int main(int argc, char** argv) {
          << "\": " << Number(ns);
       first = false;
     }
-    js << "}\n}\n";
+    js << "},\n";
+    // The spherical arm against the revolute chain of the same nv, and the regressor against
+    // inverse dynamics, each from the same run.
+    const auto across = [&](const std::string& method, int a, int b) {
+      return Time(t, method, a) / Time(t, method, b);
+    };
+    const std::pair<const char*, double> comparisons[] = {
+        {"spherical5_id_over_serial15_id", across("CompareInverseDynamics", 5, 15)},
+        {"spherical5_fk_over_serial15_fk", across("CompareForwardKinematics", 5, 15)},
+        {"spherical5_full_jacobian_over_serial15", across("CompareTorqueJacobianFull", 5, 15)},
+        {"spherical5_full_jacobian_tangent_over_serial15",
+         across("CompareTorqueJacobianFullTangent", 5, 15)},
+        {"regressor_over_id", Ratio(t, "Regressor", "CompareInverseDynamics", 0)},
+        {"spherical5_regressor_over_id", Ratio(t, "Regressor", "CompareInverseDynamics", 5)}};
+    for (size_t i = 0; i < std::size(comparisons); ++i)
+      js << "  \"" << comparisons[i].first << "\": " << Number(comparisons[i].second)
+         << (i + 1 < std::size(comparisons) ? ",\n" : "\n");
+    js << "}\n";
     WriteAtomically(out / "summary.json", js.str());
     std::cout << js.str();
   } catch (const std::exception& e) {

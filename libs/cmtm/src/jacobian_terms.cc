@@ -60,7 +60,11 @@ MOTID_FORCE_INLINE void TermsPass(const Model& model, const Eigen::Ref<const Vec
     const int p = L.parent;
     const JointType type = model.joint_type(i);
     Transform& rel = data->pose_rel[i];
-    internal::RelativePose(model, i, q.data() + iv, &rel);
+    if (type == JointType::kRevolute)
+      internal::RelativePose(model, i, q.data() + iv, &rel);
+    else
+      internal::RelativePoseAndRates(model, i, q.data() + iv, qd.data() + iv, qdd.data() + iv, &rel,
+                                     data->psi.data() + iv, data->psidot.data() + iv);
     Transform& A = data->pose[i];
     if (p < 0) {
       A = rel;
@@ -99,17 +103,25 @@ MOTID_FORCE_INLINE void TermsPass(const Model& model, const Eigen::Ref<const Vec
       internal::Store6(t, TU + 12 * iv);
       internal::Store6(u, TU + 12 * iv + 6);
     } else {
-      internal::JointVelocity(model, i, q.data() + iv, qd.data() + iv, qdd.data() + iv,
-                              data->psi.data() + iv, data->psidot.data() + iv);
       data->v_rel[i] = internal::ApplyK(model, i, data->psi.data() + iv);
       data->vdot_rel[i] = internal::ApplyK(model, i, data->psidot.data() + iv);
       V6 Spsi{}, Spsidot{};
       for (int k = 0; k < L.nv; ++k) {
         const int c = iv + k;
-        const Vector6 s = A.Act(model.K(i).col(k));
-        Spsi = Spsi + data->psi[c] * Load6(s);
-        Spsidot = Spsidot + data->psidot[c] * Load6(s);
-        data->SY.col(c).head<6>() = s;
+        // S = A K: the columns of K are unit vectors for spherical and free joints.
+        V6 s;
+        if (type == JointType::kSpherical || (type == JointType::kFree && k >= 3)) {
+          s.a = internal::Load(R + 3 * (k % 3));
+          s.l = internal::Cross(pos, s.a);
+        } else if (type == JointType::kFree) {
+          s.l = internal::Load(R + 3 * k);
+          s.a = V3{};
+        } else {
+          s = Load6(A.Act(model.K(i).col(k)));
+        }
+        Spsi = Spsi + data->psi[c] * s;
+        Spsidot = Spsidot + data->psidot[c] * s;
+        internal::Store6(s, SY + 12 * c);
       }
       V = Vp + Spsi;
       W = Wp + internal::MotionCross(Vp, Spsi) + Spsidot;

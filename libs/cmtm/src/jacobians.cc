@@ -50,10 +50,54 @@ void ApplyCoordinateMaps(const Model& model, const Data& d, Eigen::Ref<MatrixX> 
   }
 }
 
+// The columns of one spherical joint, [c0 c1 c2] <- [c0 c1 c2] Q (torque_columns.h).
+void MapSphericalColumns(const CoordinateMap& Q, int nv, int iv, Eigen::Ref<MatrixX> J) {
+  double m[36];
+  Eigen::Map<Matrix3>{m} = Q.block<3, 3>(0, 0);
+  Eigen::Map<Matrix3>{m + 9} = Q.block<3, 3>(3, 0);
+  Eigen::Map<Matrix3>{m + 18} = Q.block<3, 3>(6, 0);
+  Eigen::Map<Matrix3>{m + 27} = Q.block<3, 3>(6, 3);
+  internal::TorqueColumnKernelsFor(internal::SelectedIsa())
+      .spherical_map(m, J.rows(), J.outerStride(), J.col(iv).data(), J.col(nv + iv).data(),
+                     J.col(2 * nv + iv).data());
+}
+
+// The terms of coordinate column g (0..2) of a spherical joint at iv: the tangent columns of the
+// joint combined by column g of Q = [Jr 0 0; W Jr 0; W2 W1 Jr] (3x3 blocks). With S, Y, T, U and
+// the force columns F0, F1, F2 of the tangent columns k:
+//   tu = sum_k [T; U]_k Jr_kg + [S; Y]_k W_kg + [0; S]_k W2_kg,  sy = sum_k [S; Y]_k Jr_kg +
+//   [0; S]_k W1_kg,  f = sum_k (F0 Jr + F1 W + F2 W2, F1 Jr + F2 W1, F2 Jr)_kg.
+void MapSphericalColumnTerms(const CoordinateMap& Q, const Data& d, int nv, int iv, int g,
+                             double* tu, double* sy, double* f) {
+  for (int l = 0; l < 12; ++l) tu[l] = sy[l] = 0.0;
+  for (int l = 0; l < 18; ++l) f[l] = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    const int c = iv + k;
+    const double jr = Q(k, g), w = Q(3 + k, g), w2 = Q(6 + k, g), w1 = Q(6 + k, 3 + g);
+    const double* tu_k = d.TU.data() + 12 * c;
+    const double* sy_k = d.SY.data() + 12 * c;
+    const double* f0 = d.F.data() + 6 * c;
+    const double* f1 = d.F.data() + 6 * (nv + c);
+    const double* f2 = d.F.data() + 6 * (2 * nv + c);
+    for (int l = 0; l < 12; ++l) {
+      tu[l] += jr * tu_k[l] + w * sy_k[l];
+      sy[l] += jr * sy_k[l];
+    }
+    for (int l = 0; l < 6; ++l) {
+      tu[6 + l] += w2 * sy_k[l];
+      sy[6 + l] += w1 * sy_k[l];
+      f[l] += jr * f0[l] + w * f1[l] + w2 * f2[l];
+      f[6 + l] += jr * f1[l] + w1 * f2[l];
+      f[12 + l] += jr * f2[l];
+    }
+  }
+}
+
 // The same for the nv rows of the full torque Jacobian. Q is block lower-triangular in 3x3
 // blocks, and many of those blocks are zero (a free joint has 13 of 21), so the joint's columns,
 // copied to Data's scratch block, are combined three at a time with the non-zero blocks only.
-void ApplyCoordinateMapsByColumns(const Model& model, Data* d, Eigen::Ref<MatrixX> J) {
+void ApplyCoordinateMapsByColumns(const Model& model, Data* d, Eigen::Ref<MatrixX> J,
+                                  bool skip_spherical) {
   const int nv = model.nv();
   const Eigen::Index rows = J.rows();
   assert(rows <= d->map_scratch.rows());
@@ -62,6 +106,10 @@ void ApplyCoordinateMapsByColumns(const Model& model, Data* d, Eigen::Ref<Matrix
     const int m = L.nv;  // 3-column groups: m / 3 per variable block, m in all
     const CoordinateMap& Q = d->Q[k];
     auto in = d->map_scratch.topRows(rows);
+    if (model.joint_type(k) == JointType::kSpherical) {
+      if (!skip_spherical) MapSphericalColumns(Q, nv, L.idx_v, J);
+      continue;
+    }
     int col[6];
     for (int g = 0; g < m; ++g) {
       col[g] = (g / (m / 3)) * nv + L.idx_v + 3 * (g % (m / 3));
@@ -246,17 +294,33 @@ void GetTorqueJacobian(const Model& model, Data* d, JacobianVariables vars,
   const double* psidot_block = dtau.col(2 * nv).data();
   const internal::TorqueColumnKernels& kernels =
       internal::TorqueColumnKernelsFor(internal::SelectedIsa());
+  // With coordinates, the columns of a spherical joint are mapped before the kernels run: each
+  // column is linear in its terms (T, U; S, Y; F), so Q is applied to those (a few 6- and
+  // 12-vectors) instead of to nv rows. The psidot entries of ancestor rows then come from S_r . F
+  // (Eq. 78), not from the mass-matrix symmetry, which holds for tangent columns only.
+  bool premap = false;
+  if (vars == JacobianVariables::kCoordinates)
+    for (const int k : d->mapped_links) premap |= model.joint_type(k) == JointType::kSpherical;
+  double tu_m[12], sy_m[12], f_m[18];
   for (int k = 0; k < model.num_links(); ++k) {
     const Link& L = model.link(k);
     if (L.nv == 0) continue;
     int end = 0;
     const bool contiguous = SubtreeCoordinates(model, k, &end);
+    const bool mapped = premap && model.joint_type(k) == JointType::kSpherical;
     for (int c = L.idx_v; c < L.idx_v + L.nv; ++c) {
       double* th = dtau.col(c).data();
       double* ps = dtau.col(nv + c).data();
       double* pd = dtau.col(2 * nv + c).data();
       const double* tu = d->TU.col(c).data();
       const double* sy = d->SY.col(c).data();
+      const double* f0 = d->F.col(c).data();
+      const double* f1 = d->F.col(nv + c).data();
+      const double* f2 = d->F.col(2 * nv + c).data();
+      if (mapped) {
+        MapSphericalColumnTerms(d->Q[k], *d, nv, L.idx_v, c - L.idx_v, tu_m, sy_m, f_m);
+        tu = tu_m, sy = sy_m, f0 = f_m, f1 = f_m + 6, f2 = f_m + 12;
+      }
       if (contiguous) {
         kernels.subtree_rows(BA, nv, tu, sy, L.idx_v, end, th, ps, pd);
       } else {
@@ -266,11 +330,17 @@ void GetTorqueJacobian(const Model& model, Data* d, JacobianVariables vars,
           kernels.subtree_rows(BA, nv, tu, sy, Li.idx_v, Li.idx_v + Li.nv, th, ps, pd);
         }
       }
-      const double* f0 = d->F.col(c).data();
-      const double* f1 = d->F.col(nv + c).data();
       const auto ancestor_rows = [&](int r0, int r1) {
         kernels.ancestor_rows(ST, nv, f0, f1, r0, r1, th, ps);
-        for (int r = r0; r < r1; ++r) pd[r] = psidot_block[r * stride + c];
+        if (premap) {
+          for (int r = r0; r < r1; ++r) {
+            double x = 0.0;
+            for (int l = 0; l < 6; ++l) x += ST[l * nv + r] * f2[l];
+            pd[r] = x;
+          }
+        } else {
+          for (int r = r0; r < r1; ++r) pd[r] = psidot_block[r * stride + c];
+        }
       };
       if (chain) {
         ancestor_rows(0, L.idx_v);
@@ -292,7 +362,8 @@ void GetTorqueJacobian(const Model& model, Data* d, JacobianVariables vars,
       }
     }
   }
-  if (vars == JacobianVariables::kCoordinates) ApplyCoordinateMapsByColumns(model, d, dtau);
+  if (vars == JacobianVariables::kCoordinates)
+    ApplyCoordinateMapsByColumns(model, d, dtau, /*skip_spherical=*/premap);
 }
 
 void GetTorqueJacobianTransposeProduct(const Model& model, Data* d,

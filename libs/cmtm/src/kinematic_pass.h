@@ -8,6 +8,7 @@
 #include "motid/model/model.h"
 #include "motid/spatial/inertia.h"
 #include "motid/spatial/motion.h"
+#include "motid/spatial/so3_kernels.h"
 
 namespace motid::internal {
 
@@ -94,6 +95,49 @@ inline void JointVelocity(const Model& model, int i, const double* q, const doub
   }
 }
 
+/// The relative pose A_i^{p(i)} and psi, psidot of the joint of link i together, so that a
+/// rotation-vector joint evaluates its trigonometry once (ComputeSo3Motion).
+inline void RelativePoseAndRates(const Model& model, int i, const double* q, const double* qd,
+                                 const double* qdd, Transform* T, double* psi, double* psidot) {
+  using CMap3 = Eigen::Map<const Vector3>;
+  const Link& L = model.link(i);
+  switch (model.joint_type(i)) {
+    case JointType::kSpherical: {
+      Vector3 w, wdot;
+      if (L.placement.R == Matrix3::Identity()) {
+        So3Motion(CMap3(q), CMap3(qd), CMap3(qdd), &T->R, &w, &wdot);
+      } else {
+        Matrix3 RJ;
+        So3Motion(CMap3(q), CMap3(qd), CMap3(qdd), &RJ, &w, &wdot);
+        T->R.noalias() = L.placement.R * RJ;
+      }
+      T->p = L.placement.p;
+      Eigen::Map<Vector3>{psi} = w;
+      Eigen::Map<Vector3>{psidot} = wdot;
+      return;
+    }
+    case JointType::kFree: {
+      // A(t, R): psi = [R^T tdot; J_r rdot], psidot = [R^T tddot - w x u; J_r rddot + Jdot rdot]
+      Matrix3 RJ;
+      Vector3 w, wdot;
+      So3Motion(CMap3(q + 3), CMap3(qd + 3), CMap3(qdd + 3), &RJ, &w, &wdot);
+      const Vector3 u = RJ.transpose() * CMap3(qd);
+      Eigen::Map<Vector3>{psi} = u;
+      Eigen::Map<Vector3>{psi + 3} = w;
+      Eigen::Map<Vector3>{psidot} = RJ.transpose() * CMap3(qdd) - w.cross(u);
+      Eigen::Map<Vector3>{psidot + 3} = wdot;
+      T->R.noalias() = L.placement.R * RJ;
+      T->p = L.placement.p;
+      T->p.noalias() += L.placement.R * CMap3(q);
+      return;
+    }
+    default:
+      RelativePose(model, i, q, T);
+      JointVelocity(model, i, q, qd, qdd, psi, psidot);
+      return;
+  }
+}
+
 /// Forward pass: relative poses, psi/psidot, v, vdot (and world poses if kWorldPoses, link forces
 /// f_i = f_joint_i of Eq. 13 if kForces), with base twist zero and base acceleration `vdot0`.
 template <bool kWorldPoses, bool kForces>
@@ -103,20 +147,36 @@ void ForwardPass(const Model& model, const double* q, const double* qd, const do
   for (int i = 0; i < n; ++i) {
     const int iv = model.link(i).idx_v;
     Transform& rel = data->pose_rel[i];
-    RelativePose(model, i, q + iv, &rel);
+    double* psi = data->psi.data() + iv;
+    double* psidot = data->psidot.data() + iv;
+    const JointType type = model.joint_type(i);
     const int p = model.parent(i);
-    if constexpr (kWorldPoses) data->pose[i] = p < 0 ? rel : data->pose[p] * rel;
     Vector6& v = data->v[i];
     Vector6& vdot = data->vdot[i];
     const Vector6& vp_parent = p < 0 ? Vector6::Zero().eval() : data->v[p];
     const Vector6& ap_parent = p < 0 ? vdot0 : data->vdot[p];
-    if (model.joint_type(i) == JointType::kRevolute) {
-      // K = [0; a]: v = A^-1 v_p + [0; a qd], vdot = A^-1 vdot_p + (A^-1 v_p) . [0; a qd] +
-      // [0; a qdd] (Eqs. 46, 48) with 3-vector operations only.
-      const Vector3& a = model.joint_axis(i);
-      data->psi[iv] = qd[iv];
-      data->psidot[iv] = qdd[iv];
-      const Vector3 w_rel = a * qd[iv];
+    if (type == JointType::kRevolute || type == JointType::kSpherical ||
+        type == JointType::kFixed) {
+      // K psi = [0; w_rel] (a rotation or nothing): v = A^-1 v_p + [0; w_rel], vdot = A^-1 vdot_p
+      // + (A^-1 v_p) . [0; w_rel] + [0; wdot_rel] (Eqs. 46, 48) with 3-vector operations only.
+      Vector3 w_rel, wdot_rel;
+      if (type == JointType::kRevolute) {
+        RelativePose(model, i, q + iv, &rel);
+        const Vector3& a = model.joint_axis(i);
+        psi[0] = qd[iv];
+        psidot[0] = qdd[iv];
+        w_rel = a * qd[iv];
+        wdot_rel = a * qdd[iv];
+      } else if (type == JointType::kSpherical) {
+        RelativePoseAndRates(model, i, q + iv, qd + iv, qdd + iv, &rel, psi, psidot);
+        w_rel = Eigen::Map<const Vector3>(psi);
+        wdot_rel = Eigen::Map<const Vector3>(psidot);
+      } else {
+        rel = model.link(i).placement;
+        w_rel.setZero();
+        wdot_rel.setZero();
+      }
+      if constexpr (kWorldPoses) data->pose[i] = p < 0 ? rel : data->pose[p] * rel;
       const Matrix3& R = rel.R;
       const Vector3 x_lin =
           R.transpose() * (vp_parent.head<3>() - rel.p.cross(vp_parent.tail<3>()));
@@ -127,17 +187,16 @@ void ForwardPass(const Model& model, const double* q, const double* qd, const do
       v.head<3>() = x_lin;
       v.tail<3>() = x_ang + w_rel;
       vdot.head<3>() = y_lin + x_lin.cross(w_rel);
-      vdot.tail<3>() = y_ang + x_ang.cross(w_rel) + a * qdd[iv];
+      vdot.tail<3>() = y_ang + x_ang.cross(w_rel) + wdot_rel;
       Vector6& v_rel = data->v_rel[i];
       v_rel.head<3>().setZero();
       v_rel.tail<3>() = w_rel;
       Vector6& vdot_rel = data->vdot_rel[i];
       vdot_rel.head<3>().setZero();
-      vdot_rel.tail<3>() = a * qdd[iv];
+      vdot_rel.tail<3>() = wdot_rel;
     } else {
-      double* psi = data->psi.data() + iv;
-      double* psidot = data->psidot.data() + iv;
-      JointVelocity(model, i, q + iv, qd + iv, qdd + iv, psi, psidot);
+      RelativePoseAndRates(model, i, q + iv, qd + iv, qdd + iv, &rel, psi, psidot);
+      if constexpr (kWorldPoses) data->pose[i] = p < 0 ? rel : data->pose[p] * rel;
       const Vector6 v_rel = ApplyK(model, i, psi);
       const Vector6 vdot_rel = ApplyK(model, i, psidot);
       data->v_rel[i] = v_rel;

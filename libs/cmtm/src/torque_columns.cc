@@ -24,6 +24,31 @@ namespace motid::internal {
 
 namespace {
 
+// The rows [r, rows) of the spherical map, one at a time.
+MOTID_ALWAYS_INLINE void SphericalMapRows(const double* m, long r, long rows, long stride,
+                                          double* c0, double* c1, double* c2) {
+  const double* Jr = m;
+  const double* W = m + 9;
+  const double* W2 = m + 18;
+  const double* W1 = m + 27;
+  for (; r < rows; ++r) {
+    double x0[3], x1[3], x2[3];
+    for (int k = 0; k < 3; ++k)
+      x0[k] = c0[r + k * stride], x1[k] = c1[r + k * stride], x2[k] = c2[r + k * stride];
+    for (int j = 0; j < 3; ++j) {
+      double y0 = 0.0, y1 = 0.0, y2 = 0.0;
+      for (int k = 0; k < 3; ++k) {
+        y0 += x0[k] * Jr[k + 3 * j] + x1[k] * W[k + 3 * j] + x2[k] * W2[k + 3 * j];
+        y1 += x1[k] * Jr[k + 3 * j] + x2[k] * W1[k + 3 * j];
+        y2 += x2[k] * Jr[k + 3 * j];
+      }
+      c0[r + j * stride] = y0;
+      c1[r + j * stride] = y1;
+      c2[r + j * stride] = y2;
+    }
+  }
+}
+
 #ifdef MOTID_VECTOR_TYPES
 typedef double Pack2 __attribute__((vector_size(16)));
 typedef double Pack4 __attribute__((vector_size(32)));
@@ -111,7 +136,43 @@ MOTID_ALWAYS_INLINE void AncestorRowsBody(const double* __restrict ST, int nv,
     ps[r] = z;
   }
 }
+template <typename P, int Wd>
+MOTID_ALWAYS_INLINE void SphericalMapBody(const double* __restrict m, long rows, long stride,
+                                          double* c0, double* c1, double* c2) {
+  long r = 0;
+  for (; r + Wd <= rows; r += Wd) {
+    P x0[3], x1[3], x2[3];
+    for (int k = 0; k < 3; ++k) {
+      LoadPack(c0 + r + k * stride, &x0[k]);
+      LoadPack(c1 + r + k * stride, &x1[k]);
+      LoadPack(c2 + r + k * stride, &x2[k]);
+    }
+    for (int j = 0; j < 3; ++j) {
+      P y0{}, y1{}, y2{};
+      for (int k = 0; k < 3; ++k) {
+        const double jr = m[k + 3 * j], w = m[9 + k + 3 * j], w2 = m[18 + k + 3 * j],
+                     w1 = m[27 + k + 3 * j];
+        y0 += x0[k] * jr + x1[k] * w + x2[k] * w2;
+        y1 += x1[k] * jr + x2[k] * w1;
+        y2 += x2[k] * jr;
+      }
+      StorePack(y0, c0 + r + j * stride);
+      StorePack(y1, c1 + r + j * stride);
+      StorePack(y2, c2 + r + j * stride);
+    }
+  }
+  SphericalMapRows(m, r, rows, stride, c0, c1, c2);
+}
 #endif  // MOTID_VECTOR_TYPES
+
+void SphericalMapPortable(const double* m, long rows, long stride, double* c0, double* c1,
+                          double* c2) {
+#ifdef MOTID_VECTOR_TYPES
+  SphericalMapBody<Pack2, 2>(m, rows, stride, c0, c1, c2);
+#else
+  SphericalMapRows(m, 0, rows, stride, c0, c1, c2);
+#endif
+}
 
 void SubtreeRowsPortable(const double* BA, int nv, const double* tu, const double* sy, int r0,
                          int r1, double* th, double* ps, double* pd) {
@@ -161,14 +222,20 @@ MOTID_TARGET_AVX2 void AncestorRowsAvx2(const double* ST, int nv, const double* 
                                         const double* f1, int r0, int r1, double* th, double* ps) {
   AncestorRowsBody<Pack4, 4>(ST, nv, f0, f1, r0, r1, th, ps);
 }
+
+MOTID_TARGET_AVX2 void SphericalMapAvx2(const double* m, long rows, long stride, double* c0,
+                                        double* c1, double* c2) {
+  SphericalMapBody<Pack4, 4>(m, rows, stride, c0, c1, c2);
+}
 #endif
 
 }  // namespace
 
 const TorqueColumnKernels& TorqueColumnKernelsFor(Isa isa) {
-  static const TorqueColumnKernels baseline{&SubtreeRowsPortable, &AncestorRowsPortable};
+  static const TorqueColumnKernels baseline{&SubtreeRowsPortable, &AncestorRowsPortable,
+                                            &SphericalMapPortable};
 #ifdef MOTID_AVX2_KERNELS
-  static const TorqueColumnKernels avx2{&SubtreeRowsAvx2, &AncestorRowsAvx2};
+  static const TorqueColumnKernels avx2{&SubtreeRowsAvx2, &AncestorRowsAvx2, &SphericalMapAvx2};
   if (isa == Isa::kAvx2Fma) {
     assert(Avx2FmaAvailable());
     return avx2;

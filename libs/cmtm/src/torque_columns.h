@@ -22,9 +22,17 @@ using SubtreeRowsKernel = void (*)(const double* BA, int nv, const double* tu, c
 using AncestorRowsKernel = void (*)(const double* ST, int nv, const double* f0, const double* f1,
                                     int r0, int r1, double* th, double* ps);
 
+/// The coordinate map of one spherical joint applied to the 9 columns of its variables in
+/// `rows` rows: [C0 C1 C2] <- [C0 C1 C2] Q with Q = [Jr 0 0; W Jr 0; W2 W1 Jr] (3x3 blocks of
+/// ComputeCoordinateMap), where Ck holds 3 columns `stride` apart starting at ck and m holds
+/// Jr, W, W2, W1 column-major (36 numbers).
+using SphericalMapKernel = void (*)(const double* m, long rows, long stride, double* c0, double* c1,
+                                    double* c2);
+
 struct TorqueColumnKernels {
   SubtreeRowsKernel subtree_rows;
   AncestorRowsKernel ancestor_rows;
+  SphericalMapKernel spherical_map;
 };
 
 /// The kernels for an instruction set (kAvx2Fma only if Avx2FmaAvailable()): two rows per step

@@ -92,22 +92,21 @@ void ComputeJointVelocity(const Joint& joint, const double* q, const double* qd,
       psidot[0] = qdd[0];
       return;
     case JointType::kSpherical: {
-      Matrix3 Jr, Jdot;
-      ComputeRightJacobianAndRate(CMap3(q), CMap3(qd), &Jr, &Jdot);
-      Map3{psi} = Jr * CMap3(qd);
-      Map3{psidot} = Jr * CMap3(qdd) + Jdot * CMap3(qd);
+      Vector3 w, wdot;
+      ComputeSo3Motion(CMap3(q), CMap3(qd), CMap3(qdd), nullptr, &w, &wdot);
+      Map3{psi} = w;
+      Map3{psidot} = wdot;
       return;
     }
     case JointType::kFree: {
-      Matrix3 Jr, Jdot;
-      ComputeRightJacobianAndRate(CMap3(q + 3), CMap3(qd + 3), &Jr, &Jdot);
-      const Matrix3 Rt = ExpSO3(CMap3(q + 3)).transpose();
-      const Vector3 u = Rt * CMap3(qd);
-      const Vector3 w = Jr * CMap3(qd + 3);
+      Matrix3 R;
+      Vector3 w, wdot;
+      ComputeSo3Motion(CMap3(q + 3), CMap3(qd + 3), CMap3(qdd + 3), &R, &w, &wdot);
+      const Vector3 u = R.transpose() * CMap3(qd);
       Map3{psi} = u;
       Map3{psi + 3} = w;
-      Map3{psidot} = Rt * CMap3(qdd) - w.cross(u);
-      Map3{psidot + 3} = Jr * CMap3(qdd + 3) + Jdot * CMap3(qd + 3);
+      Map3{psidot} = R.transpose() * CMap3(qdd) - w.cross(u);
+      Map3{psidot + 3} = wdot;
       return;
     }
   }
@@ -137,8 +136,11 @@ void ComputeCoordinateMap(const Joint& joint, const double* q, const double* qd,
     case JointType::kFree: {
       // Column blocks: [dt, dr | dtd, drd | dtdd, drdd]; rows: [dtheta | dpsi | dpsidot], each
       // [linear; angular].
-      const So3Derivatives d = ComputeSo3Derivatives(CMap3(q + 3), CMap3(qd + 3), CMap3(qdd + 3));
-      const Matrix3 Rt = ExpSO3(CMap3(q + 3)).transpose();
+      So3Derivatives d;
+      Matrix3 R;
+      ComputeSo3MotionAndDerivatives(CMap3(q + 3), CMap3(qd + 3), CMap3(qdd + 3), &R, nullptr,
+                                     nullptr, &d);
+      const Matrix3 Rt = R.transpose();
       const Vector3 u = Rt * CMap3(qd);  // linear body velocity
       const Vector3 a = Rt * CMap3(qdd);
       const Vector3 w = d.Jr * CMap3(qd + 3);

@@ -1,70 +1,72 @@
 #include "motid/spatial/so3.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "motid/spatial/skew.h"
+#include "motid/spatial/so3_kernels.h"
 
 namespace motid {
 
 namespace {
-constexpr int kSeriesTerms = 14;  // enough for double precision for t < 1 (docs/errata.md)
+
+using internal::ClosedForm;
+using internal::FirstOrder;
+using internal::FirstOrderSeries;
+using internal::Horner;
+using internal::kD1;
+using internal::kD2;
+using internal::Rates;
+using internal::Rotation;
+
+// d1, d2 for t >= 1.
+void SecondOrder(const ClosedForm& f, double* d1, double* d2) {
+  const double t = f.t, t2 = t * t, i2 = f.inv_t * f.inv_t, i6 = i2 * i2 * i2;
+  *d1 = (t2 * f.c - 5.0 * t * f.s + 8.0 - 8.0 * f.c) * i6;
+  *d2 = (8.0 * t + 7.0 * t * f.c + t2 * f.s - 15.0 * f.s) * i6 * f.inv_t;
+}
+
+So3Coefficients AllCoefficients(double t2, So3FirstOrder* first) {
+  So3Coefficients k;
+  if (t2 >= 1.0) {
+    const ClosedForm f(t2);
+    *first = FirstOrder(f);
+    SecondOrder(f, &k.d1, &k.d2);
+  } else {
+    *first = FirstOrderSeries(t2);
+    k.d1 = Horner(kD1, t2);
+    k.d2 = Horner(kD2, t2);
+  }
+  k.a = first->a;
+  k.b = first->b;
+  k.c1 = first->c1;
+  k.c2 = first->c2;
+  return k;
+}
+
 }  // namespace
 
 So3Coefficients ComputeSo3Coefficients(double t) {
-  So3Coefficients k{};
-  if (t >= 1.0) {
-    const double s = std::sin(t), c = std::cos(t);
-    const double t2 = t * t, t3 = t2 * t, t4 = t2 * t2;
-    k.a = (1.0 - c) / t2;
-    k.b = (t - s) / t3;
-    k.c1 = (t * s - 2.0 * (1.0 - c)) / t4;
-    k.c2 = (3.0 * s - 2.0 * t - t * c) / (t4 * t);
-    k.d1 = (t2 * c - 5.0 * t * s + 8.0 - 8.0 * c) / (t4 * t2);
-    k.d2 = (8.0 * t + 7.0 * t * c + t2 * s - 15.0 * s) / (t4 * t3);
-    return k;
-  }
-  // Series in x = t^2: a = sum (-1)^n x^n/(2n+2)!, b = sum (-1)^n x^n/(2n+3)!, and the derivative
-  // series c = sum 2n (-1)^n x^(n-1)/(...)!, d = sum 2n(2n-2) (-1)^n x^(n-2)/(...)!.
-  const double x = t * t;
-  double pw[kSeriesTerms];  // x^n
-  pw[0] = 1.0;
-  for (int n = 1; n < kSeriesTerms; ++n) pw[n] = pw[n - 1] * x;
-  double fa = 0.5, fb = 1.0 / 6.0;  // 1/(2n+2)!, 1/(2n+3)!
-  double sign = 1.0;
-  k.a = k.b = k.c1 = k.c2 = k.d1 = k.d2 = 0.0;
-  for (int n = 0; n < kSeriesTerms; ++n) {
-    k.a += sign * pw[n] * fa;
-    k.b += sign * pw[n] * fb;
-    if (n >= 1) {
-      k.c1 += sign * 2.0 * n * pw[n - 1] * fa;
-      k.c2 += sign * 2.0 * n * pw[n - 1] * fb;
-    }
-    if (n >= 2) {
-      const double w = 2.0 * n * (2.0 * n - 2.0);
-      k.d1 += sign * w * pw[n - 2] * fa;
-      k.d2 += sign * w * pw[n - 2] * fb;
-    }
-    fa /= (2.0 * n + 3.0) * (2.0 * n + 4.0);
-    fb /= (2.0 * n + 4.0) * (2.0 * n + 5.0);
-    sign = -sign;
-  }
-  return k;
+  So3FirstOrder first;
+  return AllCoefficients(t * t, &first);
+}
+
+So3FirstOrder ComputeSo3FirstOrder(double t2) { return internal::So3FirstOrderOf(t2); }
+
+void ComputeSo3Motion(const Vector3& q, const Vector3& qd, const Vector3& qdd, Matrix3* R,
+                      Vector3* psi, Vector3* psidot) {
+  const double t2 = q.squaredNorm();
+  const So3FirstOrder k = ComputeSo3FirstOrder(t2);
+  if (R) Rotation(k, q, t2, R);
+  Rates(k, q, qd, qdd, psi, psidot);
 }
 
 Matrix3 ExpSO3(const Vector3& q) {
   const double t2 = q.squaredNorm();
-  const double t = std::sqrt(t2);
-  double sinc, cosc;  // sin(t)/t, (1-cos t)/t^2
-  if (t < 1e-3) {
-    sinc = 1.0 - t2 / 6.0 + t2 * t2 / 120.0;
-    cosc = 0.5 - t2 / 24.0 + t2 * t2 / 720.0;
-  } else {
-    sinc = std::sin(t) / t;
-    cosc = (1.0 - std::cos(t)) / t2;
-  }
-  const Matrix3 qx = Skew(q);
-  return Matrix3::Identity() + sinc * qx + cosc * qx * qx;
+  Matrix3 R;
+  Rotation(ComputeSo3FirstOrder(t2), q, t2, &R);
+  return R;
 }
 
 Vector3 LogSO3(const Matrix3& R) {
@@ -88,13 +90,16 @@ Vector3 LogSO3(const Matrix3& R) {
 }
 
 Matrix3 RightJacobianSO3(const Vector3& q) {
-  const So3Coefficients k = ComputeSo3Coefficients(q.norm());
+  const So3FirstOrder k = ComputeSo3FirstOrder(q.squaredNorm());
   const Matrix3 qx = Skew(q);
   return Matrix3::Identity() - k.a * qx + k.b * qx * qx;
 }
 
-void ComputeRightJacobianAndRate(const Vector3& q, const Vector3& qd, Matrix3* Jr, Matrix3* Jdot) {
-  const So3Coefficients k = ComputeSo3Coefficients(q.norm());
+namespace {
+
+// J_r and Jdot(q, qd) as matrices.
+void RightJacobianAndRate(const So3FirstOrder& k, const Vector3& q, const Vector3& qd, Matrix3* Jr,
+                          Matrix3* Jdot) {
   const Matrix3 qx = Skew(q);
   const Matrix3 qdx = Skew(qd);
   const Matrix3 qx2 = qx * qx;
@@ -102,8 +107,6 @@ void ComputeRightJacobianAndRate(const Vector3& q, const Vector3& qd, Matrix3* J
   *Jr = Matrix3::Identity() - k.a * qx + k.b * qx2;
   *Jdot = -k.c1 * s * qx - k.a * qdx + k.c2 * s * qx2 + k.b * (qdx * qx + qx * qdx);
 }
-
-namespace {
 
 // W(q, u) = d(J_r(q) u)/dq.
 Matrix3 ComputeW(const So3Coefficients& k, const Vector3& q, const Vector3& u) {
@@ -127,21 +130,35 @@ Matrix3 ComputeZ(const So3Coefficients& k, const Vector3& q, const Vector3& u) {
          k.c2 * (uu * q - s * u) * q.transpose() + k.b * (uu * I - u * u.transpose());
 }
 
+void Derivatives(const So3Coefficients& k, const So3FirstOrder& first, const Vector3& q,
+                 const Vector3& qd, const Vector3& qdd, So3Derivatives* d) {
+  RightJacobianAndRate(first, q, qd, &d->Jr, &d->Jdot);
+  d->W_qd = ComputeW(k, q, qd);
+  d->W_qdd = ComputeW(k, q, qdd);
+  d->Z_qd = ComputeZ(k, q, qd);
+}
+
 }  // namespace
 
+void ComputeRightJacobianAndRate(const Vector3& q, const Vector3& qd, Matrix3* Jr, Matrix3* Jdot) {
+  RightJacobianAndRate(ComputeSo3FirstOrder(q.squaredNorm()), q, qd, Jr, Jdot);
+}
+
 So3Derivatives ComputeSo3Derivatives(const Vector3& q, const Vector3& qd, const Vector3& qdd) {
-  const So3Coefficients k = ComputeSo3Coefficients(q.norm());
-  const Matrix3 qx = Skew(q);
-  const Matrix3 qdx = Skew(qd);
-  const Matrix3 qx2 = qx * qx;
-  const double s = q.dot(qd);
   So3Derivatives d;
-  d.Jr = Matrix3::Identity() - k.a * qx + k.b * qx2;
-  d.Jdot = -k.c1 * s * qx - k.a * qdx + k.c2 * s * qx2 + k.b * (qdx * qx + qx * qdx);
-  d.W_qd = ComputeW(k, q, qd);
-  d.W_qdd = ComputeW(k, q, qdd);
-  d.Z_qd = ComputeZ(k, q, qd);
+  ComputeSo3MotionAndDerivatives(q, qd, qdd, nullptr, nullptr, nullptr, &d);
   return d;
+}
+
+void ComputeSo3MotionAndDerivatives(const Vector3& q, const Vector3& qd, const Vector3& qdd,
+                                    Matrix3* R, Vector3* psi, Vector3* psidot,
+                                    So3Derivatives* derivatives) {
+  const double t2 = q.squaredNorm();
+  So3FirstOrder first;
+  const So3Coefficients k = AllCoefficients(t2, &first);
+  if (R) Rotation(first, q, t2, R);
+  Rates(first, q, qd, qdd, psi, psidot);
+  if (derivatives) Derivatives(k, first, q, qd, qdd, derivatives);
 }
 
 }  // namespace motid

@@ -19,6 +19,19 @@ struct So3Coefficients {
 };
 So3Coefficients ComputeSo3Coefficients(double t);
 
+/// The coefficients of first order only, with s = sin(t)/t (the factor of [q x] in exp([q x])),
+/// from t^2 = |q|^2: one sin/cos pair for t >= 1, the series (no trigonometry) below.
+struct So3FirstOrder {
+  double s, a, b, c1, c2;
+};
+So3FirstOrder ComputeSo3FirstOrder(double t2);
+
+/// What a forward recursion needs of a rotation-vector joint, from one evaluation of the
+/// coefficients: R = exp([q x]), psi = J_r(q) qd and psidot = J_r(q) qdd + Jdot(q, qd) qd
+/// (Eq. 37), with vector operations only. Any output pointer may be null.
+void ComputeSo3Motion(const Vector3& q, const Vector3& qd, const Vector3& qdd, Matrix3* R,
+                      Vector3* psi, Vector3* psidot);
+
 /// Right Jacobian J_r(q) = I - a [q x] + b [q x]^2 with exp([q+dq x]) = exp([q x]) exp([J_r dq x]).
 Matrix3 RightJacobianSO3(const Vector3& q);
 
@@ -36,6 +49,12 @@ struct So3Derivatives {
 
 /// J_r(q) and, along (qd, qdd), the matrices the coordinate map Q of a spherical joint needs.
 So3Derivatives ComputeSo3Derivatives(const Vector3& q, const Vector3& qd, const Vector3& qdd);
+
+/// ComputeSo3Motion and ComputeSo3Derivatives from one evaluation of the coefficients (the
+/// Jacobian pass of a spherical or free joint); R, psi, psidot may be null.
+void ComputeSo3MotionAndDerivatives(const Vector3& q, const Vector3& qd, const Vector3& qdd,
+                                    Matrix3* R, Vector3* psi, Vector3* psidot,
+                                    So3Derivatives* derivatives);
 
 /// J_r(q) and Jdot(q, qd) only (enough for psi = J_r qd and psidot = J_r qdd + Jdot qd).
 void ComputeRightJacobianAndRate(const Vector3& q, const Vector3& qd, Matrix3* Jr, Matrix3* Jdot);
