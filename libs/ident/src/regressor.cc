@@ -126,7 +126,7 @@ RegressorData::RegressorData(const Model& model, const RegressorOptions& options
     : kinematics(model),
       a(model.num_links(), Vector6::Zero()),
       link_block(model.num_links(), Eigen::Matrix<double, 6, 10>::Zero()),
-      force_map(model.num_links(), Matrix6::Identity()),
+      joint_axis_world(model.num_links(), Vector6::Zero()),
       joint_terms(JointTerms(model, options)),
       Y(MatrixX::Zero(model.nv(), NumRegressorColumns(model, options))),
       options_(options) {
@@ -141,60 +141,76 @@ const MatrixX& ComputeRegressor(const Model& model, const Eigen::Ref<const Vecto
   const int n = model.num_links();
   Data& kin = data->kinematics;
   ComputeForwardKinematics(model, q, qd, qdd, &kin);
+  // Only the entries of links and their ancestors are written below; the others keep the zeros
+  // of the construction.
   MatrixX& Y = data->Y;
-  Y.setZero();
   for (int i = 0; i < n; ++i) {
     // Gravity as the base acceleration [-g; 0] reaches link i as [R_i^T (-g); 0] (Eq. 48 is
     // linear in the base acceleration, which only the A^-1 terms carry).
     Vector6& a = data->a[i];
     a = kin.vdot[i];
-    a.head<3>() -= kin.pose[i].R.transpose() * model.gravity();
+    const Matrix3& R = kin.pose[i].R;
+    const Vector3& p = kin.pose[i].p;
+    a.head<3>() -= R.transpose() * model.gravity();
     const Vector3 w = kin.v[i].tail<3>();
     const Vector3 vl = kin.v[i].head<3>();
     const Vector3 aw = a.tail<3>();
     // Linear acceleration of the link origin (with gravity), al + w x vl.
     const Vector3 ao = a.head<3>() + w.cross(vl);
     const Matrix3 wx = Skew(w);
-    // f = M a - [v.]^T M v (Eq. 13) split by parameter:
+    // f = M a - [v.]^T M v (Eq. 13) split by parameter, in the link frame:
     //   m:  [ao; 0]
     //   h:  [([aw x] + [w x]^2) h; -[ao x] h]
     //   Io: [0; (L(aw) + [w x] L(w)) (Ixx..Izz)]
+    // and mapped to the world by A_i^-T (force R f, moment R n + p x R f), so that every
+    // ancestor joint reads its torque from the same block (Eq. 38 without the frame-by-frame
+    // transforms).
     Eigen::Matrix<double, 6, 10>& B = data->link_block[i];
-    B.col(0).head<3>() = ao;
-    B.col(0).tail<3>().setZero();
-    B.block<3, 3>(0, 1) = Skew(aw) + wx * wx;
-    B.block<3, 3>(3, 1) = -Skew(ao);
+    const Vector3 f_m = R * ao;
+    B.col(0).head<3>() = f_m;
+    B.col(0).tail<3>() = p.cross(f_m);
+    const Matrix3 F_h = R * (Skew(aw) + wx * wx);
+    B.block<3, 3>(0, 1) = F_h;
+    B.block<3, 3>(3, 1) = -R * Skew(ao) + Skew(p) * F_h;
     B.block<3, 6>(0, 4).setZero();
-    B.block<3, 6>(3, 4) = InertiaProductMap(aw) + wx * InertiaProductMap(w);
-    data->force_map[i] = kin.pose_rel[i].ForceMatrix();
+    B.block<3, 6>(3, 4).noalias() = R * (InertiaProductMap(aw) + wx * InertiaProductMap(w));
+    // The world motion axis of a 1-DOF joint: [p x a_w; a_w] (revolute), [a_w; 0] (prismatic).
+    Vector6& s = data->joint_axis_world[i];
+    if (model.joint_type(i) == JointType::kRevolute) {
+      s.tail<3>() = R * model.joint_axis(i);
+      s.head<3>() = p.cross(s.tail<3>());
+    } else if (model.joint_type(i) == JointType::kPrismatic) {
+      s.head<3>() = R * model.joint_axis(i);
+      s.tail<3>().setZero();
+    }
   }
-  // Backward accumulation (Eq. 38): the block of link j loads joint j and every ancestor joint,
-  // carried one frame up at a time.
+  // The block of link j loads joint j and every ancestor joint i: tau_i = S_i . f (Eq. 39) with
+  // the world force of link j.
   for (int j = 0; j < n; ++j) {
-    Eigen::Matrix<double, 6, 10> F = data->link_block[j];
+    const Eigen::Matrix<double, 6, 10>& F = data->link_block[j];
     const int col = kParametersPerLink * j;
-    for (int i = j;;) {
+    for (int i = j; i >= 0; i = model.parent(i)) {
       const int iv = model.link(i).idx_v;
       switch (model.joint_type(i)) {
         case JointType::kFixed:
           break;
         case JointType::kRevolute:
-          Y.block<1, 10>(iv, col) = model.joint_axis(i).transpose() * F.bottomRows<3>();
-          break;
         case JointType::kPrismatic:
-          Y.block<1, 10>(iv, col) = model.joint_axis(i).transpose() * F.topRows<3>();
+          Y.block<1, 10>(iv, col).noalias() = data->joint_axis_world[i].transpose() * F;
           break;
         case JointType::kSpherical:
-          Y.block<3, 10>(iv, col) = F.bottomRows<3>();
+        case JointType::kFree: {
+          // The wrench in the frame of link i: [R^T f; R^T (n - p x f)].
+          const Matrix3& R = kin.pose[i].R;
+          const Matrix3 px = Skew(kin.pose[i].p);
+          Eigen::Matrix<double, 3, 10> moment = F.bottomRows<3>();
+          moment.noalias() -= px * F.topRows<3>();
+          const int r = model.joint_type(i) == JointType::kFree ? 3 : 0;
+          Y.block<3, 10>(iv + r, col).noalias() = R.transpose() * moment;
+          if (r == 3) Y.block<3, 10>(iv, col).noalias() = R.transpose() * F.topRows<3>();
           break;
-        case JointType::kFree:
-          Y.block<6, 10>(iv, col) = F;
-          break;
+        }
       }
-      const int p = model.parent(i);
-      if (p < 0) break;
-      F = data->force_map[i] * F;
-      i = p;
     }
   }
   const double inv_eps = 1.0 / data->options().coulomb_velocity;

@@ -88,10 +88,11 @@ class RegressorData {
   Data kinematics;  ///< forward kinematics of the last sample (true accelerations)
   /// Per link: the body acceleration with gravity as base acceleration, vdot_i + [R_i^T (-g); 0].
   std::vector<Vector6> a;
-  /// Per link: the 6 x 10 map from the link's parameters to its inertial force f_i (Eq. 13).
+  /// Per link: the 6 x 10 map from the link's parameters to its inertial force f_i (Eq. 13),
+  /// mapped to the world frame (A_i^-T f_i, moment about the world origin).
   std::vector<Eigen::Matrix<double, 6, 10>> link_block;
-  /// Per link: A^-T of the relative pose, the wrench map from link frame to parent frame.
-  std::vector<Matrix6> force_map;
+  /// Per link: the world motion axis [p x a; a] (revolute) or [a; 0] (prismatic) of its joint.
+  std::vector<Vector6> joint_axis_world;
   std::vector<JointTerm> joint_terms;
   MatrixX Y;  ///< nv x num_columns, the regressor of the last sample
 
