@@ -128,6 +128,7 @@ void Solve20(benchmark::State& st, bool finite_difference) {
   so.max_iterations = 20;
   so.max_penalty_stages = 1;
   so.lbfgs_rank = 40;
+  so.method = MotionSolverMethod::kLbfgs;
   so.finite_difference_gradient = finite_difference;
   int iterations = 0;
   for (auto _ : st) {

@@ -1,7 +1,8 @@
 find_package(Ceres REQUIRED)
 find_package(TBB REQUIRED)
 motid_add_library(motion
-  SOURCES src/problem.cc src/solver.cc src/continuation.cc
+  SOURCES src/problem.cc src/term_chain.cc src/normal_equations.cc src/solver.cc
+    src/continuation.cc
   PUBLIC_DEPS motid::cmtm motid::bspline
   PRIVATE_DEPS Ceres::ceres TBB::tbb)
 

@@ -12,6 +12,7 @@
 #include "motid/model/error.h"
 #include "motid/spatial/skew.h"
 #include "motid/spatial/so3.h"
+#include "problem_internal.h"
 
 namespace motid {
 
@@ -32,35 +33,11 @@ int QuantitySize(Quantity q) {
 
 namespace {
 
-bool NeedsTrueAcceleration(Quantity q) {
-  return q == Quantity::kPointAcceleration || q == Quantity::kLinkAngularAcceleration;
-}
+using internal::NeedsTrueAcceleration;
 
 constexpr int kChunks = 64;  // fixed partition: results independent of the thread count
 
 }  // namespace
-
-struct MotionProblem::Workspace {
-  explicit Workspace(const Model& m)
-      : dyn(m),
-        kin(m),
-        J(18, 3 * m.nv()),
-        N(6, 3 * m.nv()),
-        row(3 * m.nv()),
-        g_x(3 * m.nv()),
-        g_tau(m.nv()),
-        w_dyn(m.num_links()),
-        w_kin(m.num_links()),
-        q(m.nv()),
-        qd(m.nv()),
-        qdd(m.nv()) {}
-  Data dyn, kin;
-  MatrixX J, N;
-  VectorX row, g_x, g_tau;
-  std::vector<Eigen::Matrix<double, 18, 1>> w_dyn, w_kin;  // link-motion gradient weights
-  VectorX q, qd, qdd;
-  VectorX gradient;
-};
 
 MotionProblem::MotionProblem(const Model& model, std::shared_ptr<const JointTrajectory> trajectory,
                              const VectorX& times, std::vector<Term> terms,
@@ -177,39 +154,50 @@ void MotionProblem::Decode(const VectorX& z, VectorX* params, MatrixX* anchors) 
   }
 }
 
+MatrixX MotionProblem::AnchorValues(const VectorX& z) const {
+  MatrixX anchors = trajectory_->anchor_values();
+  int offset = trajectory_->num_parameters();
+  for (int a : options_.free_anchors) {
+    anchors.col(a) = z.segment(offset, model_.nv());
+    offset += model_.nv();
+  }
+  return anchors;
+}
+
+void MotionProblem::SampleCoordinates(const VectorX& z, const MatrixX& anchors, int k,
+                                      internal::MotionWorkspace* w) const {
+  const SampleWeights& sw = weights_[k];
+  const int width = static_cast<int>(sw.weights.rows());
+  const int npj = trajectory_->parameters_per_joint();
+  for (int j = 0; j < model_.nv(); ++j) {
+    const auto a = z.segment(j * npj + sw.first, width);
+    w->q[j] = sw.weights.col(0).dot(a);
+    w->qd[j] = sw.weights.col(1).dot(a);
+    w->qdd[j] = sw.weights.col(2).dot(a);
+    if (anchors.cols() > 0) {
+      w->q[j] += sw.anchors.col(0).dot(anchors.row(j).transpose());
+      w->qd[j] += sw.anchors.col(1).dot(anchors.row(j).transpose());
+      w->qdd[j] += sw.anchors.col(2).dot(anchors.row(j).transpose());
+    }
+  }
+}
+
 double MotionProblem::EvaluateChunk(const VectorX& z, int begin, int end, VectorX* gradient,
-                                    Workspace* w, std::vector<TermReport>* report) const {
+                                    internal::MotionWorkspace* w,
+                                    std::vector<TermReport>* report) const {
   const int nv = model_.nv(), n = model_.num_links();
   const int npj = trajectory_->parameters_per_joint();
   const int np = trajectory_->num_parameters();
-  const int num_anchor_cols = trajectory_->num_anchors();
   const bool grad = gradient != nullptr;
   // Anchor values (dof x num_anchors) with the free ones taken from z.
-  MatrixX anchors = trajectory_->anchor_values();
-  {
-    int offset = np;
-    for (int a : options_.free_anchors) {
-      anchors.col(a) = z.segment(offset, nv);
-      offset += nv;
-    }
-  }
+  const MatrixX anchors = AnchorValues(z);
   double total = 0.0;
   for (int k = begin; k < end; ++k) {
     const std::vector<int>& active = sample_terms_[k];
     if (active.empty()) continue;
     const SampleWeights& sw = weights_[k];
     const int width = static_cast<int>(sw.weights.rows());
-    for (int j = 0; j < nv; ++j) {
-      const auto a = z.segment(j * npj + sw.first, width);
-      w->q[j] = sw.weights.col(0).dot(a);
-      w->qd[j] = sw.weights.col(1).dot(a);
-      w->qdd[j] = sw.weights.col(2).dot(a);
-      if (num_anchor_cols > 0) {
-        w->q[j] += sw.anchors.col(0).dot(anchors.row(j).transpose());
-        w->qd[j] += sw.anchors.col(1).dot(anchors.row(j).transpose());
-        w->qdd[j] += sw.anchors.col(2).dot(anchors.row(j).transpose());
-      }
-    }
+    SampleCoordinates(z, anchors, k, w);
     if (needs_dynamics_)
       ComputeJacobianTerms(model_, w->q, w->qd, w->qdd, JacobianTermsKind::kDynamics, &w->dyn);
     if (needs_kinematics_)
@@ -226,61 +214,8 @@ double MotionProblem::EvaluateChunk(const VectorX& z, int begin, int end, Vector
       const double factor = all_samples ? dt_[k] : 1.0;
       const Data& d = NeedsTrueAcceleration(term.quantity) ? w->kin : w->dyn;
       const int m = QuantitySize(term.quantity);
-      // The quantity y.
-      Eigen::Matrix<double, 6, 1> y = Eigen::Matrix<double, 6, 1>::Zero();
-      const int link = term.point.link;
-      const Vector3& o = term.point.offset;
       Vector3 e_orient = Vector3::Zero();
-      switch (term.quantity) {
-        case Quantity::kJointPosition:
-          y[0] = w->q[term.coordinate];
-          break;
-        case Quantity::kJointVelocity:
-          y[0] = w->qd[term.coordinate];
-          break;
-        case Quantity::kJointAcceleration:
-          y[0] = w->qdd[term.coordinate];
-          break;
-        case Quantity::kJointTorque:
-          y[0] = d.tau[term.coordinate];
-          break;
-        case Quantity::kJointForce:
-          y = d.f_joint[link];
-          break;
-        case Quantity::kPointPosition:
-          y.head<3>() = d.pose[link].p + d.pose[link].R * o;
-          break;
-        case Quantity::kPointVelocity: {
-          const Vector6& v = d.v[link];
-          y.head<3>() = d.pose[link].R * (v.head<3>() + v.tail<3>().cross(o));
-          break;
-        }
-        case Quantity::kPointAcceleration: {
-          const Vector6& v = d.v[link];
-          const Vector6& a = d.vdot[link];
-          const Vector3 u = v.head<3>() + v.tail<3>().cross(o);
-          y.head<3>() =
-              d.pose[link].R * (a.head<3>() + a.tail<3>().cross(o) + v.tail<3>().cross(u));
-          break;
-        }
-        case Quantity::kLinkOrientation:
-          e_orient = LogSO3(term.target_rotation.transpose() * d.pose[link].R);
-          y.head<3>() = e_orient;
-          break;
-        case Quantity::kLinkAngularVelocity:
-          y.head<3>() = d.pose[link].R * d.v[link].tail<3>();
-          break;
-        case Quantity::kLinkAngularAcceleration:
-          y.head<3>() = d.pose[link].R * d.vdot[link].tail<3>();
-          break;
-        case Quantity::kPointDistance: {
-          const Vector3 pa = d.pose[link].p + d.pose[link].R * o;
-          const Vector3 pb =
-              d.pose[term.other.link].p + d.pose[term.other.link].R * term.other.offset;
-          y[0] = (pa - pb).norm();
-          break;
-        }
-      }
+      const Eigen::Matrix<double, 6, 1> y = internal::TermQuantity(term, d, *w, &e_orient);
       // The term's value and dc/dy.
       Eigen::Matrix<double, 6, 1> gy = Eigen::Matrix<double, 6, 1>::Zero();
       double value = 0.0, violation = 0.0;
@@ -317,79 +252,7 @@ double MotionProblem::EvaluateChunk(const VectorX& z, int begin, int end, Vector
         }
       }
       if (!grad || gy.isZero(0.0)) continue;
-      // Chain dc/dy into dc/dx (coordinates) or into per-link link-motion weights.
-      auto& wl = NeedsTrueAcceleration(term.quantity) ? w->w_kin : w->w_dyn;
-      // Joint quantities have no link (link = -1): R and G serve the link quantities only.
-      const Matrix3 R = link >= 0 ? d.pose[link].R : Matrix3::Identity();
-      const Vector3 G = R.transpose() * gy.head<3>();  // dc/dy in the link frame
-      switch (term.quantity) {
-        case Quantity::kJointPosition:
-          w->g_x[term.coordinate] += gy[0];
-          break;
-        case Quantity::kJointVelocity:
-          w->g_x[nv + term.coordinate] += gy[0];
-          break;
-        case Quantity::kJointAcceleration:
-          w->g_x[2 * nv + term.coordinate] += gy[0];
-          break;
-        case Quantity::kJointTorque:
-          w->g_tau[term.coordinate] += gy[0];
-          any_tau = true;
-          break;
-        case Quantity::kJointForce:
-          GetJointForceJacobian(model_, d, link, JacobianVariables::kCoordinates, w->N);
-          w->g_x.noalias() += w->N.transpose() * gy;
-          break;
-        case Quantity::kPointPosition:  // dp = R (dalpha_lin + dalpha_ang x o)
-          wl[link].segment<3>(0) += G;
-          wl[link].segment<3>(3) += o.cross(G);
-          break;
-        case Quantity::kPointVelocity: {  // R (v + w x o)
-          const Vector6& v = d.v[link];
-          const Vector3 u = v.head<3>() + v.tail<3>().cross(o);
-          wl[link].segment<3>(3) += u.cross(G);
-          wl[link].segment<3>(6) += G;
-          wl[link].segment<3>(9) += o.cross(G);
-          break;
-        }
-        case Quantity::kPointAcceleration: {  // R (a + wdot x o + w x (v + w x o))
-          const Vector6& v = d.v[link];
-          const Vector6& a = d.vdot[link];
-          const Vector3 om = v.tail<3>();
-          const Vector3 u = v.head<3>() + om.cross(o);
-          const Vector3 acc = a.head<3>() + a.tail<3>().cross(o) + om.cross(u);
-          wl[link].segment<3>(3) += acc.cross(G);
-          wl[link].segment<3>(6) += -om.cross(G);
-          wl[link].segment<3>(9) += u.cross(G) - o.cross(om.cross(G));
-          wl[link].segment<3>(12) += G;
-          wl[link].segment<3>(15) += o.cross(G);
-          break;
-        }
-        case Quantity::kLinkOrientation:  // de = J_r(e)^-1 dalpha_ang
-          wl[link].segment<3>(3) += RightJacobianSO3(e_orient).transpose().inverse() * gy.head<3>();
-          break;
-        case Quantity::kLinkAngularVelocity:  // R w
-          wl[link].segment<3>(3) += d.v[link].tail<3>().cross(G);
-          wl[link].segment<3>(9) += G;
-          break;
-        case Quantity::kLinkAngularAcceleration:  // R wdot
-          wl[link].segment<3>(3) += d.vdot[link].tail<3>().cross(G);
-          wl[link].segment<3>(15) += G;
-          break;
-        case Quantity::kPointDistance: {
-          const int lb = term.other.link;
-          const Vector3 pa = d.pose[link].p + R * o;
-          const Vector3 pb = d.pose[lb].p + d.pose[lb].R * term.other.offset;
-          const double dist = std::max(y[0], 1e-12);
-          const Vector3 ga = gy[0] * (pa - pb) / dist;
-          const Vector3 Ga = R.transpose() * ga, Gb = -(d.pose[lb].R.transpose() * ga);
-          wl[link].segment<3>(0) += Ga;
-          wl[link].segment<3>(3) += o.cross(Ga);
-          wl[lb].segment<3>(0) += Gb;
-          wl[lb].segment<3>(3) += term.other.offset.cross(Gb);
-          break;
-        }
-      }
+      any_tau |= internal::ChainTermGradient(model_, term, d, gy, e_orient, w);
     }
     if (!grad) continue;
     if (any_tau) {
@@ -428,11 +291,11 @@ double MotionProblem::Evaluate(const VectorX& z, VectorX* gradient) const {
   std::vector<double> values(chunks, 0.0);
   std::vector<VectorX> grads(gradient ? chunks : 0);
   auto body = [&](int c) {
-    thread_local std::unique_ptr<Workspace> ws;
+    thread_local std::unique_ptr<internal::MotionWorkspace> ws;
     thread_local const Model* ws_model = nullptr;
     if (!ws || ws_model != &model_ || ws->q.size() != model_.nv() ||
         static_cast<int>(ws->w_dyn.size()) != model_.num_links()) {
-      ws = std::make_unique<Workspace>(model_);
+      ws = std::make_unique<internal::MotionWorkspace>(model_);
       ws_model = &model_;
     }
     const int begin = static_cast<int>(static_cast<long>(K) * c / chunks);
@@ -469,7 +332,7 @@ std::vector<TermReport> MotionProblem::Report(const VectorX& z) const {
     report[t].min_value = std::numeric_limits<double>::infinity();
     report[t].max_value = -std::numeric_limits<double>::infinity();
   }
-  Workspace w(model_);
+  internal::MotionWorkspace w(model_);
   EvaluateChunk(z, 0, static_cast<int>(times_.size()), nullptr, &w, &report);
   return report;
 }

@@ -5,6 +5,7 @@
 
 #include <ceres/gradient_problem.h>
 #include <ceres/gradient_problem_solver.h>
+#include <Eigen/Cholesky>
 
 #include "motid/model/error.h"
 
@@ -64,6 +65,83 @@ class Progress final : public ceres::IterationCallback {
   int stage_;
 };
 
+struct StageResult {
+  int iterations = 0;
+  double final_cost = 0.0;
+  std::string message;
+};
+
+// One penalty stage by Levenberg-Marquardt: steps (H + lambda D) delta = -g on the Gauss-Newton
+// model (g = 2 J^T r, H = 2 J^T J, D = diag H), accepted when the objective falls by at least a
+// small fraction of the predicted decrease, with Nielsen's update of lambda.
+StageResult LevenbergMarquardtStage(const MotionProblem& problem, const MotionSolverOptions& o,
+                                    int stage, VectorX* z) {
+  StageResult out;
+  const Eigen::Index nz = z->size();
+  VectorX g, delta, trial;
+  MatrixX H, A(nz, nz);
+  Eigen::LLT<MatrixX> llt(nz);
+  double cost = problem.EvaluateNormalEquations(*z, &g, &H);
+  out.final_cost = cost;
+  if (!std::isfinite(cost) || !g.allFinite() || !H.allFinite()) {
+    out.message = "the objective or its derivatives are not finite at the start";
+    return out;
+  }
+  double lambda = o.lm_initial_damping, nu = 2.0;
+  out.message = "maximum number of iterations reached";
+  while (out.iterations < o.max_iterations) {
+    if (g.lpNorm<Eigen::Infinity>() <= o.gradient_tolerance) {
+      out.message = "gradient tolerance reached";
+      break;
+    }
+    const double dmax = std::max(H.diagonal().maxCoeff(), 1e-300);
+    A = H;
+    A.diagonal() += lambda * H.diagonal().cwiseMax(1e-12 * dmax);
+    llt.compute(A);
+    ++out.iterations;
+    bool accepted = false;
+    double decrease = 0.0;
+    if (llt.info() == Eigen::Success) {
+      delta = llt.solve(-g);
+      if (delta.norm() <= o.parameter_tolerance * (z->norm() + o.parameter_tolerance)) {
+        out.message = "parameter tolerance reached";
+        break;
+      }
+      trial = *z + delta;
+      const double trial_cost = problem.Evaluate(trial, nullptr);
+      const double predicted = -(g.dot(delta) + 0.5 * delta.dot(H * delta));
+      decrease = cost - trial_cost;
+      if (std::isfinite(trial_cost) && predicted > 0.0 && decrease > 1e-3 * predicted) {
+        accepted = true;
+        const double ratio = decrease / predicted;
+        lambda *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * ratio - 1.0, 3));
+        nu = 2.0;
+        *z = trial;
+        cost = problem.EvaluateNormalEquations(*z, &g, &H);
+        out.final_cost = cost;
+      }
+    }
+    if (o.progress && !o.progress(stage, out.iterations, cost)) {
+      out.message = "stopped by the progress callback";
+      break;
+    }
+    if (accepted) {
+      if (decrease <= o.lm_function_tolerance * (cost + decrease)) {
+        out.message = "function tolerance reached";
+        break;
+      }
+    } else {
+      lambda *= nu;
+      nu *= 2.0;
+      if (lambda > 1e20) {
+        out.message = "no descent step found (damping limit)";
+        break;
+      }
+    }
+  }
+  return out;
+}
+
 bool Satisfied(const MotionProblem& problem, const std::vector<TermReport>& report,
                const MotionSolverOptions& o) {
   for (size_t t = 0; t < report.size(); ++t) {
@@ -89,6 +167,10 @@ bool MotionSolverOptions::IsValid(std::string* error) const {
   if (!(penalty_growth > 1.0)) return fail("penalty_growth must be > 1");
   if (max_penalty_stages < 1) return fail("max_penalty_stages must be >= 1");
   if (lbfgs_rank < 1) return fail("lbfgs_rank must be >= 1");
+  if (!(lm_function_tolerance >= 0.0) || !std::isfinite(lm_function_tolerance))
+    return fail("lm_function_tolerance must be finite and >= 0");
+  if (!(lm_initial_damping > 0.0) || !std::isfinite(lm_initial_damping))
+    return fail("lm_initial_damping must be finite and > 0");
   if (!(finite_difference_step > 0.0) || !std::isfinite(finite_difference_step))
     return fail("finite_difference_step must be finite and > 0");
   if (!(violation_tolerance >= 0.0) || !(target_tolerance >= 0.0))
@@ -108,24 +190,32 @@ MotionSolverSummary SolveMotion(MotionProblem* problem, const MotionSolverOption
   double rho = options.initial_penalty;
   for (int stage = 0; stage < options.max_penalty_stages; ++stage) {
     problem->options().penalty_weight = rho;
-    ceres::GradientProblem gp(new Objective(*problem, options));
-    ceres::GradientProblemSolver::Options so;
-    so.line_search_direction_type = ceres::LBFGS;
-    so.max_lbfgs_rank = options.lbfgs_rank;
-    so.max_num_iterations = options.max_iterations;
-    so.function_tolerance = options.function_tolerance;
-    so.gradient_tolerance = options.gradient_tolerance;
-    so.parameter_tolerance = options.parameter_tolerance;
-    so.logging_type = ceres::SILENT;
-    Progress progress(options, stage);
-    so.callbacks.push_back(&progress);
-    ceres::GradientProblemSolver::Summary s;
-    ceres::Solve(so, gp, z->data(), &s);
-    summary.iterations += static_cast<int>(s.iterations.size()) - 1;
+    if (options.method == MotionSolverMethod::kLevenbergMarquardt &&
+        !options.finite_difference_gradient) {
+      const StageResult r = LevenbergMarquardtStage(*problem, options, stage, z);
+      summary.iterations += r.iterations;
+      summary.final_cost = r.final_cost;
+      summary.message = r.message;
+    } else {
+      ceres::GradientProblem gp(new Objective(*problem, options));
+      ceres::GradientProblemSolver::Options so;
+      so.line_search_direction_type = ceres::LBFGS;
+      so.max_lbfgs_rank = options.lbfgs_rank;
+      so.max_num_iterations = options.max_iterations;
+      so.function_tolerance = options.function_tolerance;
+      so.gradient_tolerance = options.gradient_tolerance;
+      so.parameter_tolerance = options.parameter_tolerance;
+      so.logging_type = ceres::SILENT;
+      Progress progress(options, stage);
+      so.callbacks.push_back(&progress);
+      ceres::GradientProblemSolver::Summary s;
+      ceres::Solve(so, gp, z->data(), &s);
+      summary.iterations += static_cast<int>(s.iterations.size()) - 1;
+      summary.final_cost = s.final_cost;
+      summary.message = s.message;
+    }
     summary.stages = stage + 1;
-    summary.final_cost = s.final_cost;
     summary.penalty_weight = rho;
-    summary.message = s.message;
     summary.terms = problem->Report(*z);
     if (Satisfied(*problem, summary.terms, options)) {
       summary.converged = true;

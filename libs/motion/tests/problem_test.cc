@@ -2,6 +2,8 @@
 // every kind of quantity, as a target cost and as a bound penalty.
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <memory>
 #include <random>
 
@@ -113,6 +115,67 @@ TEST(MotionProblem, GradientMatchesFiniteDifferencesForEveryTerm) {
             << model.name() << " " << term.name << " free_end " << free_end;
       }
     }
+  }
+}
+
+// The Gauss-Newton normal equations: the same objective and gradient as Evaluate for every term,
+// a symmetric positive semi-definite 2 J^T J, and where the residuals vanish (or are linear in z)
+// the Hessian of the objective itself, by central differences of the analytical gradient.
+TEST(MotionProblem, NormalEquationsMatchTheObjective) {
+  const std::vector<Model> models = {MakeRandomTree(4, 8, {.free_base = true}),
+                                     MakeSpherical5Arm().WithGravity(Vector3(0, 0, -9.81))};
+  for (size_t mi = 0; mi < models.size(); ++mi) {
+    const Model& model = models[mi];
+    const Fixture s = MakeFixture(model, 3);
+    for (const Term& term : AllTerms(model)) {
+      MotionProblemOptions o;
+      o.penalty_weight = 3.0;
+      o.penalty_margin = 0.01;
+      o.free_anchors = {1};
+      MotionProblem problem(s.model, s.trajectory, s.times, {term}, o);
+      const VectorX z = problem.InitialVariables(s.params);
+      VectorX g, gn;
+      MatrixX H;
+      const double value = problem.Evaluate(z, &g);
+      const double value_n = problem.EvaluateNormalEquations(z, &gn, &H);
+      EXPECT_NEAR(value_n, value, 1e-12 * std::max(1.0, value)) << term.name;
+      const double scale = std::max(1.0, g.cwiseAbs().maxCoeff());
+      EXPECT_LT((gn - g).cwiseAbs().maxCoeff() / scale, 1e-12) << model.name() << " " << term.name;
+      EXPECT_LT((H - H.transpose()).cwiseAbs().maxCoeff(), 1e-12 * H.cwiseAbs().maxCoeff());
+      const Eigen::SelfAdjointEigenSolver<MatrixX> eig(H);
+      EXPECT_GT(eig.eigenvalues().minCoeff(), -1e-12 * eig.eigenvalues().maxCoeff()) << term.name;
+    }
+  }
+  // Residuals linear in z (joint coordinates and their rates at every sample), and a torque
+  // target at one sample met exactly (r = 0): there the Hessian is 2 J^T J.
+  const Model model = MakeSpherical5Arm().WithGravity(Vector3(0, 0, -9.81));
+  const Fixture s = MakeFixture(model, 5);
+  std::vector<Term> terms = AllTerms(model);
+  std::vector<Term> cases = {terms[0], terms[2], terms[4]};  // q, qd, qdd targets
+  {
+    MotionProblem probe(s.model, s.trajectory, s.times, {}, {});
+    MatrixX q, qd, qdd, tau;
+    probe.Sample(probe.InitialVariables(s.params), &q, &qd, &qdd, &tau);
+    Term t = terms[6];  // the torque target, moved to sample 6 and to its value there
+    t.time = s.times[6];
+    t.target = VectorX::Constant(1, tau(6, t.coordinate));
+    cases.push_back(t);
+  }
+  for (const Term& term : cases) {
+    MotionProblem problem(s.model, s.trajectory, s.times, {term}, {});
+    const VectorX z = problem.InitialVariables(s.params);
+    VectorX g;
+    MatrixX H;
+    problem.EvaluateNormalEquations(z, &g, &H);
+    const MatrixX fd = testing::CentralDifference(
+        [&](const VectorX& x) {
+          VectorX gx;
+          problem.Evaluate(x, &gx);
+          return gx;
+        },
+        z, 1e-6);
+    EXPECT_LT((H - fd).cwiseAbs().maxCoeff() / std::max(1.0, H.cwiseAbs().maxCoeff()), 1e-6)
+        << term.name;
   }
 }
 

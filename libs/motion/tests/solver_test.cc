@@ -14,7 +14,9 @@
 namespace motid {
 namespace {
 
-TEST(SolveMotion, ReachesViaPointWithinTorqueBounds) {
+class SolveMotionByMethod : public ::testing::TestWithParam<MotionSolverMethod> {};
+
+TEST_P(SolveMotionByMethod, ReachesViaPointWithinTorqueBounds) {
   const testing::ViaProblem p(0.3);
   const Model& model = p.model;
   const auto& traj = p.trajectory;
@@ -25,6 +27,7 @@ TEST(SolveMotion, ReachesViaPointWithinTorqueBounds) {
   MotionProblem problem(model, traj, times, terms, po);
   VectorX z = problem.InitialVariables(VectorX::Zero(traj->num_parameters()));
   MotionSolverOptions so;
+  so.method = GetParam();
   so.target_tolerance = 1e-3;
   so.max_iterations = 500;
   const MotionSolverSummary summary = SolveMotion(&problem, so, &z);
@@ -35,7 +38,14 @@ TEST(SolveMotion, ReachesViaPointWithinTorqueBounds) {
   MotionSolverOptions bad;
   bad.penalty_growth = 0.5;
   EXPECT_THROW(SolveMotion(&problem, bad, &z), Error);
+  bad = so;
+  bad.lm_initial_damping = 0.0;
+  EXPECT_THROW(SolveMotion(&problem, bad, &z), Error);
 }
+
+INSTANTIATE_TEST_SUITE_P(Methods, SolveMotionByMethod,
+                         ::testing::Values(MotionSolverMethod::kLbfgs,
+                                           MotionSolverMethod::kLevenbergMarquardt));
 
 }  // namespace
 }  // namespace motid

@@ -110,3 +110,74 @@ TEST(So3, LimitsAtZero) {
 
 }  // namespace
 }  // namespace motid
+
+namespace motid {
+namespace {
+
+// Rotation vectors of the lengths 0, 1e-7, 0.5, 2 and 3.1 rad (series and closed forms).
+std::vector<Vector3> LengthPoints() {
+  std::mt19937_64 rng(23);
+  std::vector<Vector3> pts;
+  for (double t : {0.0, 1e-7, 0.5, 2.0, 3.1})
+    pts.push_back(test::RandomVector3(rng).normalized() * t);
+  return pts;
+}
+
+TEST(So3, FirstOrderCoefficientsMatchClosedForms) {
+  for (double t : {1e-7, 0.5, 0.999, 1.0, 2.0, 3.1}) {
+    const So3FirstOrder k = ComputeSo3FirstOrder(t * t);
+    const So3Coefficients all = ComputeSo3Coefficients(t);
+    const double s = std::sin(t), c = std::cos(t), t2 = t * t;
+    EXPECT_NEAR(k.s, s / t, 1e-15);
+    EXPECT_NEAR(k.a, t < 1e-3 ? 0.5 - t2 / 24 : (1 - c) / t2, 1e-15);
+    EXPECT_NEAR(k.b, t < 1e-3 ? 1.0 / 6 - t2 / 120 : (t - s) / (t2 * t), 1e-14);
+    EXPECT_EQ(k.a, all.a);
+    EXPECT_EQ(k.b, all.b);
+    EXPECT_EQ(k.c1, all.c1);
+    EXPECT_EQ(k.c2, all.c2);
+  }
+}
+
+// R = exp([q x]) against Rodrigues' formula, psi = J_r qd and psidot = J_r qdd + Jdot qd against
+// the matrix forms and against central differences of the rotation along a path.
+TEST(So3, MotionMatchesMatrixFormsAndFiniteDifferences) {
+  std::mt19937_64 rng(24);
+  for (const Vector3& q : LengthPoints()) {
+    const Vector3 qd = test::RandomVector3(rng), qdd = test::RandomVector3(rng);
+    Matrix3 R;
+    Vector3 psi, psidot;
+    ComputeSo3Motion(q, qd, qdd, &R, &psi, &psidot);
+    const double t = q.norm();
+    const Vector3 n = t > 0 ? Vector3(q / t) : Vector3::UnitX();
+    const Matrix3 rodrigues =
+        Matrix3::Identity() + std::sin(t) * Skew(n) + (1 - std::cos(t)) * Skew(n) * Skew(n);
+    EXPECT_LT((R - rodrigues).norm(), 1e-15) << t;
+    Matrix3 Jr, Jdot;
+    ComputeRightJacobianAndRate(q, qd, &Jr, &Jdot);
+    EXPECT_LT((psi - Jr * qd).norm(), 1e-14) << t;
+    EXPECT_LT((psidot - Jr * qdd - Jdot * qd).norm(), 1e-14) << t;
+    // The same from the combined call, with the derivatives of ComputeSo3Derivatives.
+    Matrix3 R2;
+    Vector3 psi2, psidot2;
+    So3Derivatives d;
+    ComputeSo3MotionAndDerivatives(q, qd, qdd, &R2, &psi2, &psidot2, &d);
+    EXPECT_EQ(R, R2);
+    EXPECT_EQ(psi, psi2);
+    EXPECT_EQ(psidot, psidot2);
+    const So3Derivatives ref = ComputeSo3Derivatives(q, qd, qdd);
+    EXPECT_EQ(d.W_qd, ref.W_qd);
+    EXPECT_EQ(d.Z_qd, ref.Z_qd);
+    // Along q(h) = q + h qd + h^2/2 qdd: [psi x] = R^T dR/dh, psi(h) has the rate psidot.
+    const double h = 1e-5;
+    const auto path = [&](double s) { return Vector3(q + s * qd + 0.5 * s * s * qdd); };
+    const Matrix3 dR = (ExpSO3(path(h)) - ExpSO3(path(-h))) / (2 * h);
+    EXPECT_LT((Unskew(R.transpose() * dR) - psi).norm(), 1e-8) << t;
+    Vector3 psi_p, psi_m;
+    ComputeSo3Motion(path(h), qd + h * qdd, qdd, nullptr, &psi_p, nullptr);
+    ComputeSo3Motion(path(-h), qd - h * qdd, qdd, nullptr, &psi_m, nullptr);
+    EXPECT_LT(((psi_p - psi_m) / (2 * h) - psidot).norm(), 1e-7) << t;
+  }
+}
+
+}  // namespace
+}  // namespace motid

@@ -14,6 +14,10 @@
 
 namespace motid {
 
+namespace internal {
+struct MotionWorkspace;
+}  // namespace internal
+
 /// The value of each term on the grid, for reports.
 struct TermReport {
   std::string name;
@@ -64,6 +68,13 @@ class MotionProblem {
   /// Objective value; the gradient (num_variables) too when `gradient` is not null.
   double Evaluate(const VectorX& z, VectorX* gradient) const;
 
+  /// The Gauss-Newton model of the objective, a sum of squared residuals r (targets
+  /// sqrt(weight dt) (y - target), bound terms sqrt(rho weight dt) times the violation of the
+  /// tightened bound): returns the objective sum r^2 and sets gradient = 2 J^T r (num_variables)
+  /// and hessian = 2 J^T J (num_variables square, symmetric), J = dr/dz by the CMTM Jacobians
+  /// and the trajectory weights (Eq. 2). The result does not depend on the number of threads.
+  double EvaluateNormalEquations(const VectorX& z, VectorX* gradient, MatrixX* hessian) const;
+
   /// Per-term values on the grid (with the current penalty settings), in the order of terms().
   std::vector<TermReport> Report(const VectorX& z) const;
 
@@ -71,10 +82,13 @@ class MotionProblem {
   void Sample(const VectorX& z, MatrixX* q, MatrixX* qd, MatrixX* qdd, MatrixX* tau) const;
 
  private:
-  struct Workspace;
-  struct SampleTerms;
-  double EvaluateChunk(const VectorX& z, int begin, int end, VectorX* gradient, Workspace* w,
-                       std::vector<TermReport>* report) const;
+  MatrixX AnchorValues(const VectorX& z) const;
+  void SampleCoordinates(const VectorX& z, const MatrixX& anchors, int k,
+                         internal::MotionWorkspace* w) const;
+  double NormalEquationsChunk(const VectorX& z, int begin, int end, VectorX* gradient,
+                              MatrixX* hessian, internal::MotionWorkspace* w) const;
+  double EvaluateChunk(const VectorX& z, int begin, int end, VectorX* gradient,
+                       internal::MotionWorkspace* w, std::vector<TermReport>* report) const;
 
   const Model& model_;
   std::shared_ptr<const JointTrajectory> trajectory_;
