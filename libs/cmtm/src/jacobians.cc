@@ -69,27 +69,38 @@ void MapSphericalColumns(const CoordinateMap& Q, int nv, int iv, Eigen::Ref<Matr
 //   [0; S]_k W1_kg,  f = sum_k (F0 Jr + F1 W + F2 W2, F1 Jr + F2 W1, F2 Jr)_kg.
 void MapSphericalColumnTerms(const CoordinateMap& Q, const Data& d, int nv, int iv, int g,
                              double* tu, double* sy, double* f) {
-  for (int l = 0; l < 12; ++l) tu[l] = sy[l] = 0.0;
-  for (int l = 0; l < 18; ++l) f[l] = 0.0;
+  double jr[3], w[3], w2[3], w1[3];
+  const double *TU[3], *SY[3], *F0[3], *F1[3], *F2[3];
   for (int k = 0; k < 3; ++k) {
     const int c = iv + k;
-    const double jr = Q(k, g), w = Q(3 + k, g), w2 = Q(6 + k, g), w1 = Q(6 + k, 3 + g);
-    const double* tu_k = d.TU.data() + 12 * c;
-    const double* sy_k = d.SY.data() + 12 * c;
-    const double* f0 = d.F.data() + 6 * c;
-    const double* f1 = d.F.data() + 6 * (nv + c);
-    const double* f2 = d.F.data() + 6 * (2 * nv + c);
-    for (int l = 0; l < 12; ++l) {
-      tu[l] += jr * tu_k[l] + w * sy_k[l];
-      sy[l] += jr * sy_k[l];
+    jr[k] = Q(k, g), w[k] = Q(3 + k, g), w2[k] = Q(6 + k, g), w1[k] = Q(6 + k, 3 + g);
+    TU[k] = d.TU.data() + 12 * c;
+    SY[k] = d.SY.data() + 12 * c;
+    F0[k] = d.F.data() + 6 * c;
+    F1[k] = d.F.data() + 6 * (nv + c);
+    F2[k] = d.F.data() + 6 * (2 * nv + c);
+  }
+  // Each output once, as a short sum over the three tangent columns (no long-lived sums).
+  for (int l = 0; l < 12; ++l) {
+    double x = 0.0, y = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      x += jr[k] * TU[k][l] + w[k] * SY[k][l];
+      y += jr[k] * SY[k][l];
+      if (l >= 6) x += w2[k] * SY[k][l - 6], y += w1[k] * SY[k][l - 6];
     }
-    for (int l = 0; l < 6; ++l) {
-      tu[6 + l] += w2 * sy_k[l];
-      sy[6 + l] += w1 * sy_k[l];
-      f[l] += jr * f0[l] + w * f1[l] + w2 * f2[l];
-      f[6 + l] += jr * f1[l] + w1 * f2[l];
-      f[12 + l] += jr * f2[l];
+    tu[l] = x;
+    sy[l] = y;
+  }
+  for (int l = 0; l < 6; ++l) {
+    double x = 0.0, y = 0.0, z = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      x += jr[k] * F0[k][l] + w[k] * F1[k][l] + w2[k] * F2[k][l];
+      y += jr[k] * F1[k][l] + w1[k] * F2[k][l];
+      z += jr[k] * F2[k][l];
     }
+    f[l] = x;
+    f[6 + l] = y;
+    f[12 + l] = z;
   }
 }
 

@@ -97,15 +97,18 @@ Matrix3 RightJacobianSO3(const Vector3& q) {
 
 namespace {
 
-// J_r and Jdot(q, qd) as matrices.
+// J_r and Jdot(q, qd) as matrices, with [q x]^2 = q q^T - |q|^2 I and
+// [qd x][q x] + [q x][qd x] = q qd^T + qd q^T - 2 (q . qd) I.
 void RightJacobianAndRate(const So3FirstOrder& k, const Vector3& q, const Vector3& qd, Matrix3* Jr,
                           Matrix3* Jdot) {
-  const Matrix3 qx = Skew(q);
-  const Matrix3 qdx = Skew(qd);
-  const Matrix3 qx2 = qx * qx;
+  const double t2 = q.squaredNorm();
   const double s = q.dot(qd);
-  *Jr = Matrix3::Identity() - k.a * qx + k.b * qx2;
-  *Jdot = -k.c1 * s * qx - k.a * qdx + k.c2 * s * qx2 + k.b * (qdx * qx + qx * qdx);
+  const Matrix3 qqT = q * q.transpose();
+  *Jr = k.b * qqT - k.a * Skew(q);
+  Jr->diagonal().array() += 1.0 - k.b * t2;
+  *Jdot = (k.c2 * s) * qqT + k.b * (q * qd.transpose() + qd * q.transpose()) -
+          (k.c1 * s) * Skew(q) - k.a * Skew(qd);
+  Jdot->diagonal().array() -= k.c2 * s * t2 + 2.0 * k.b * s;
 }
 
 // W(q, u) = d(J_r(q) u)/dq.
