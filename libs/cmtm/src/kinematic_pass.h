@@ -147,36 +147,46 @@ void ForwardPass(const Model& model, const double* q, const double* qd, const do
   for (int i = 0; i < n; ++i) {
     const int iv = model.link(i).idx_v;
     Transform& rel = data->pose_rel[i];
-    double* psi = data->psi.data() + iv;
-    double* psidot = data->psidot.data() + iv;
     const JointType type = model.joint_type(i);
+    if (type == JointType::kRevolute || type == JointType::kFixed || type == JointType::kPrismatic)
+      RelativePose(model, i, q + iv, &rel);
+    else
+      RelativePoseAndRates(model, i, q + iv, qd + iv, qdd + iv, &rel, data->psi.data() + iv,
+                           data->psidot.data() + iv);
     const int p = model.parent(i);
+    if constexpr (kWorldPoses) data->pose[i] = p < 0 ? rel : data->pose[p] * rel;
     Vector6& v = data->v[i];
     Vector6& vdot = data->vdot[i];
     const Vector6& vp_parent = p < 0 ? Vector6::Zero().eval() : data->v[p];
     const Vector6& ap_parent = p < 0 ? vdot0 : data->vdot[p];
-    if (type == JointType::kRevolute || type == JointType::kSpherical ||
-        type == JointType::kFixed) {
-      // K psi = [0; w_rel] (a rotation or nothing): v = A^-1 v_p + [0; w_rel], vdot = A^-1 vdot_p
-      // + (A^-1 v_p) . [0; w_rel] + [0; wdot_rel] (Eqs. 46, 48) with 3-vector operations only.
-      Vector3 w_rel, wdot_rel;
-      if (type == JointType::kRevolute) {
-        RelativePose(model, i, q + iv, &rel);
-        const Vector3& a = model.joint_axis(i);
-        psi[0] = qd[iv];
-        psidot[0] = qdd[iv];
-        w_rel = a * qd[iv];
-        wdot_rel = a * qdd[iv];
-      } else if (type == JointType::kSpherical) {
-        RelativePoseAndRates(model, i, q + iv, qd + iv, qdd + iv, &rel, psi, psidot);
-        w_rel = Eigen::Map<const Vector3>(psi);
-        wdot_rel = Eigen::Map<const Vector3>(psidot);
-      } else {
-        rel = model.link(i).placement;
-        w_rel.setZero();
-        wdot_rel.setZero();
-      }
-      if constexpr (kWorldPoses) data->pose[i] = p < 0 ? rel : data->pose[p] * rel;
+    if (type == JointType::kRevolute) {
+      // K = [0; a]: v = A^-1 v_p + [0; a qd], vdot = A^-1 vdot_p + (A^-1 v_p) . [0; a qd] +
+      // [0; a qdd] (Eqs. 46, 48) with 3-vector operations only.
+      const Vector3& a = model.joint_axis(i);
+      data->psi[iv] = qd[iv];
+      data->psidot[iv] = qdd[iv];
+      const Vector3 w_rel = a * qd[iv];
+      const Matrix3& R = rel.R;
+      const Vector3 x_lin =
+          R.transpose() * (vp_parent.head<3>() - rel.p.cross(vp_parent.tail<3>()));
+      const Vector3 x_ang = R.transpose() * vp_parent.tail<3>();
+      const Vector3 y_lin =
+          R.transpose() * (ap_parent.head<3>() - rel.p.cross(ap_parent.tail<3>()));
+      const Vector3 y_ang = R.transpose() * ap_parent.tail<3>();
+      v.head<3>() = x_lin;
+      v.tail<3>() = x_ang + w_rel;
+      vdot.head<3>() = y_lin + x_lin.cross(w_rel);
+      vdot.tail<3>() = y_ang + x_ang.cross(w_rel) + a * qdd[iv];
+      Vector6& v_rel = data->v_rel[i];
+      v_rel.head<3>().setZero();
+      v_rel.tail<3>() = w_rel;
+      Vector6& vdot_rel = data->vdot_rel[i];
+      vdot_rel.head<3>().setZero();
+      vdot_rel.tail<3>() = a * qdd[iv];
+    } else if (type == JointType::kSpherical) {
+      // K psi = [0; w]: the same 3-vector operations with w = psi, wdot = psidot.
+      const Eigen::Map<const Vector3> w_rel(data->psi.data() + iv);
+      const Eigen::Map<const Vector3> wdot_rel(data->psidot.data() + iv);
       const Matrix3& R = rel.R;
       const Vector3 x_lin =
           R.transpose() * (vp_parent.head<3>() - rel.p.cross(vp_parent.tail<3>()));
@@ -194,9 +204,15 @@ void ForwardPass(const Model& model, const double* q, const double* qd, const do
       Vector6& vdot_rel = data->vdot_rel[i];
       vdot_rel.head<3>().setZero();
       vdot_rel.tail<3>() = wdot_rel;
+    } else if (type == JointType::kFixed) {
+      v = rel.ActInverse(vp_parent);  // K is empty: Eqs. 46, 48 without joint terms
+      vdot = rel.ActInverse(ap_parent);
+      data->v_rel[i].setZero();
+      data->vdot_rel[i].setZero();
     } else {
-      RelativePoseAndRates(model, i, q + iv, qd + iv, qdd + iv, &rel, psi, psidot);
-      if constexpr (kWorldPoses) data->pose[i] = p < 0 ? rel : data->pose[p] * rel;
+      double* psi = data->psi.data() + iv;
+      double* psidot = data->psidot.data() + iv;
+      if (type != JointType::kFree) JointVelocity(model, i, q + iv, qd + iv, qdd + iv, psi, psidot);
       const Vector6 v_rel = ApplyK(model, i, psi);
       const Vector6 vdot_rel = ApplyK(model, i, psidot);
       data->v_rel[i] = v_rel;

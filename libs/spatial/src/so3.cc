@@ -12,9 +12,9 @@ namespace motid {
 namespace {
 
 using internal::ClosedForm;
+using internal::EvaluateSeries;
 using internal::FirstOrder;
 using internal::FirstOrderSeries;
-using internal::Horner;
 using internal::kD1;
 using internal::kD2;
 using internal::Rates;
@@ -35,8 +35,8 @@ So3Coefficients AllCoefficients(double t2, So3FirstOrder* first) {
     SecondOrder(f, &k.d1, &k.d2);
   } else {
     *first = FirstOrderSeries(t2);
-    k.d1 = Horner(kD1, t2);
-    k.d2 = Horner(kD2, t2);
+    k.d1 = EvaluateSeries(kD1, t2);
+    k.d2 = EvaluateSeries(kD2, t2);
   }
   k.a = first->a;
   k.b = first->b;

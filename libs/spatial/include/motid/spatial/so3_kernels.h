@@ -10,8 +10,9 @@
 namespace motid::internal {
 
 // Below t = 1 the coefficients are power series in x = t^2 (docs/errata.md), evaluated by
-// Horner's rule with the coefficients below; 10 terms leave a truncation error under 1e-19 for
-// every series at x < 1 (the largest first omitted term is that of sin(t)/t, 1/21!).
+// Estrin's scheme (EvaluateSeries) with the coefficients below; 10 terms leave a truncation error
+// under 1e-19 for every series at x < 1 (the largest first omitted term is that of sin(t)/t,
+// 1/21!).
 inline constexpr int kSeriesTerms = 10;
 using Series = std::array<double, kSeriesTerms>;
 
@@ -39,10 +40,14 @@ inline constexpr Series kC2 = MakeSeries(3, 1);
 inline constexpr Series kD1 = MakeSeries(2, 2);
 inline constexpr Series kD2 = MakeSeries(3, 2);
 
-inline double Horner(const Series& c, double x) {
-  double y = c[kSeriesTerms - 1];
-  for (int m = kSeriesTerms - 2; m >= 0; --m) y = y * x + c[m];
-  return y;
+// The series at x by Estrin's scheme (pairs c_m + c_(m+1) x combined with x^2, x^4, x^8): the
+// same terms as Horner's rule with a dependency chain of four steps instead of ten.
+static_assert(kSeriesTerms == 10, "Estrin's scheme below is written for 10 terms");
+inline double EvaluateSeries(const Series& c, double x) {
+  const double x2 = x * x, x4 = x2 * x2, x8 = x4 * x4;
+  const double p01 = c[0] + c[1] * x, p23 = c[2] + c[3] * x, p45 = c[4] + c[5] * x,
+               p67 = c[6] + c[7] * x, p89 = c[8] + c[9] * x;
+  return (p01 + x2 * p23) + x4 * (p45 + x2 * p67) + x8 * p89;
 }
 
 // The closed forms from one sin/cos pair (t >= 1).
@@ -64,7 +69,8 @@ inline So3FirstOrder FirstOrder(const ClosedForm& f) {
 }
 
 inline So3FirstOrder FirstOrderSeries(double x) {
-  return {Horner(kSinc, x), Horner(kA, x), Horner(kB, x), Horner(kC1, x), Horner(kC2, x)};
+  return {EvaluateSeries(kSinc, x), EvaluateSeries(kA, x), EvaluateSeries(kB, x),
+          EvaluateSeries(kC1, x), EvaluateSeries(kC2, x)};
 }
 
 /// ComputeSo3FirstOrder (so3.h).
