@@ -18,8 +18,8 @@ inline Model BenchmarkModel(int n) {
   return n == 0 ? MakeHumanoid() : MakeSerialRevoluteChain(n, 1);
 }
 
-inline void BM_InverseDynamics(benchmark::State& st) {
-  const Model model = BenchmarkModel(st.range(0));
+/// Inverse dynamics of `model` at a random state, per iteration.
+inline void RunInverseDynamics(benchmark::State& st, const Model& model) {
   const testing::State s = testing::RandomState(model, 1);
   Data data(model);
   for (auto _ : st) {
@@ -27,6 +27,10 @@ inline void BM_InverseDynamics(benchmark::State& st) {
     benchmark::DoNotOptimize(data.tau.data());
   }
   st.SetLabel(model.name());
+}
+
+inline void BM_InverseDynamics(benchmark::State& st) {
+  RunInverseDynamics(st, BenchmarkModel(st.range(0)));
 }
 
 inline void BM_InverseDynamicsKdl(benchmark::State& st) {

@@ -118,14 +118,7 @@ Model ComparisonModel(int code) {
 }
 
 void BM_CompareInverseDynamics(benchmark::State& st) {
-  const Model model = ComparisonModel(st.range(0));
-  const testing::State s = testing::RandomState(model, 1);
-  Data data(model);
-  for (auto _ : st) {
-    ComputeInverseDynamics(model, s.q, s.qd, s.qdd, &data);
-    benchmark::DoNotOptimize(data.tau.data());
-  }
-  st.SetLabel(model.name());
+  bench::RunInverseDynamics(st, ComparisonModel(st.range(0)));
 }
 
 // Forward kinematics with velocities and accelerations (Eqs. 46, 48).

@@ -4,6 +4,7 @@
 
 #include "motid/spatial/skew.h"
 #include "motid/spatial/so3.h"
+#include "motid/spatial/so3_kernels.h"
 
 namespace motid {
 
@@ -100,13 +101,7 @@ void ComputeJointVelocity(const Joint& joint, const double* q, const double* qd,
     }
     case JointType::kFree: {
       Matrix3 R;
-      Vector3 w, wdot;
-      ComputeSo3Motion(CMap3(q + 3), CMap3(qd + 3), CMap3(qdd + 3), &R, &w, &wdot);
-      const Vector3 u = R.transpose() * CMap3(qd);
-      Map3{psi} = u;
-      Map3{psi + 3} = w;
-      Map3{psidot} = R.transpose() * CMap3(qdd) - w.cross(u);
-      Map3{psidot + 3} = wdot;
+      internal::FreeJointMotion(q, qd, qdd, &R, psi, psidot);
       return;
     }
   }

@@ -8,9 +8,6 @@
 #include <cmath>
 #include <memory>
 
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
-
 #include "motid/cmtm/jacobians.h"
 #include "motid/motion/problem.h"
 #include "problem_internal.h"
@@ -172,14 +169,7 @@ double MotionProblem::EvaluateNormalEquations(const VectorX& z, VectorX* gradien
     hessians[c] = MatrixX::Zero(nz, nz);
     values[c] = NormalEquationsChunk(z, begin, end, &grads[c], &hessians[c], &ws);
   };
-  const int threads =
-      options_.num_threads > 0 ? options_.num_threads : tbb::this_task_arena::max_concurrency();
-  if (threads <= 1) {
-    for (int c = 0; c < chunks; ++c) body(c);
-  } else {
-    tbb::task_arena arena(threads);
-    arena.execute([&] { tbb::parallel_for(0, chunks, body); });
-  }
+  internal::RunChunks(options_.num_threads, chunks, body);
   double total = 0.0;
   gradient->setZero(nz);
   hessian->setZero(nz, nz);

@@ -4,9 +4,6 @@
 #include <cmath>
 #include <limits>
 
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
-
 #include "motid/cmtm/inverse_dynamics.h"
 #include "motid/cmtm/jacobians.h"
 #include "motid/model/error.h"
@@ -307,14 +304,7 @@ double MotionProblem::Evaluate(const VectorX& z, VectorX* gradient) const {
     }
     values[c] = EvaluateChunk(z, begin, end, g, ws.get(), nullptr);
   };
-  const int threads =
-      options_.num_threads > 0 ? options_.num_threads : tbb::this_task_arena::max_concurrency();
-  if (threads <= 1) {
-    for (int c = 0; c < chunks; ++c) body(c);
-  } else {
-    tbb::task_arena arena(threads);
-    arena.execute([&] { tbb::parallel_for(0, chunks, body); });
-  }
+  internal::RunChunks(options_.num_threads, chunks, body);
   double total = 0.0;
   for (int c = 0; c < chunks; ++c) total += values[c];  // fixed order: deterministic
   if (gradient) {

@@ -5,6 +5,9 @@
 
 #include <vector>
 
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
 #include "motid/cmtm/data.h"
 #include "motid/motion/terms.h"
 
@@ -12,6 +15,18 @@ namespace motid::internal {
 
 inline bool NeedsTrueAcceleration(Quantity q) {
   return q == Quantity::kPointAcceleration || q == Quantity::kLinkAngularAcceleration;
+}
+
+/// body(c) for c in [0, chunks), on `num_threads` threads (0: all hardware threads).
+template <typename Body>
+void RunChunks(int num_threads, int chunks, const Body& body) {
+  const int threads = num_threads > 0 ? num_threads : tbb::this_task_arena::max_concurrency();
+  if (threads <= 1) {
+    for (int c = 0; c < chunks; ++c) body(c);
+  } else {
+    tbb::task_arena arena(threads);
+    arena.execute([&] { tbb::parallel_for(0, chunks, body); });
+  }
 }
 
 /// Per-thread workspace of one sample at a time.

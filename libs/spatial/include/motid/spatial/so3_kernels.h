@@ -119,4 +119,18 @@ inline void So3Motion(const Vector3& q, const Vector3& qd, const Vector3& qdd, M
   Rates(k, q, qd, qdd, psi, psidot);
 }
 
+/// A free joint with q = [t; r] (translation in the parent, rotation vector): R = exp([r x]),
+/// psi = [u; w] = [R^T tdot; J_r rdot], psidot = [R^T tddot - w x u; J_r rddot + Jdot rdot].
+inline void FreeJointMotion(const double* q, const double* qd, const double* qdd, Matrix3* R,
+                            double* psi, double* psidot) {
+  using CMap3 = Eigen::Map<const Vector3>;
+  Vector3 w, wdot;
+  So3Motion(CMap3(q + 3), CMap3(qd + 3), CMap3(qdd + 3), R, &w, &wdot);
+  const Vector3 u = R->transpose() * CMap3(qd);
+  Eigen::Map<Vector3>{psi} = u;
+  Eigen::Map<Vector3>{psi + 3} = w;
+  Eigen::Map<Vector3>{psidot} = R->transpose() * CMap3(qdd) - w.cross(u);
+  Eigen::Map<Vector3>{psidot + 3} = wdot;
+}
+
 }  // namespace motid::internal
