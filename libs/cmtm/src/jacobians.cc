@@ -51,10 +51,65 @@ void ApplyCoordinateMaps(const Model& model, const Data& d, Eigen::Ref<MatrixX> 
   }
 }
 
+// The columns of one spherical joint, [c0 c1 c2] <- [c0 c1 c2] Q (torque_columns.h).
+void MapSphericalColumns(const CoordinateMap& Q, int nv, int iv, Eigen::Ref<MatrixX> J) {
+  double m[36];
+  Eigen::Map<Matrix3>{m} = Q.block<3, 3>(0, 0);
+  Eigen::Map<Matrix3>{m + 9} = Q.block<3, 3>(3, 0);
+  Eigen::Map<Matrix3>{m + 18} = Q.block<3, 3>(6, 0);
+  Eigen::Map<Matrix3>{m + 27} = Q.block<3, 3>(6, 3);
+  internal::TorqueColumnKernelsFor(internal::SelectedIsa())
+      .spherical_map(m, J.rows(), J.outerStride(), J.col(iv).data(), J.col(nv + iv).data(),
+                     J.col(2 * nv + iv).data());
+}
+
+// The terms of coordinate column g (0..2) of a spherical joint at iv: the tangent columns of the
+// joint combined by column g of Q = [Jr 0 0; W Jr 0; W2 W1 Jr] (3x3 blocks). With S, Y, T, U and
+// the force columns F0, F1, F2 of the tangent columns k:
+//   tu = sum_k [T; U]_k Jr_kg + [S; Y]_k W_kg + [0; S]_k W2_kg,  sy = sum_k [S; Y]_k Jr_kg +
+//   [0; S]_k W1_kg,  f = sum_k (F0 Jr + F1 W + F2 W2, F1 Jr + F2 W1, F2 Jr)_kg.
+void MapSphericalColumnTerms(const CoordinateMap& Q, const Data& d, int nv, int iv, int g,
+                             double* tu, double* sy, double* f) {
+  double jr[3], w[3], w2[3], w1[3];
+  const double *TU[3], *SY[3], *F0[3], *F1[3], *F2[3];
+  for (int k = 0; k < 3; ++k) {
+    const int c = iv + k;
+    jr[k] = Q(k, g), w[k] = Q(3 + k, g), w2[k] = Q(6 + k, g), w1[k] = Q(6 + k, 3 + g);
+    TU[k] = d.TU.data() + 12 * c;
+    SY[k] = d.SY.data() + 12 * c;
+    F0[k] = d.F.data() + 6 * c;
+    F1[k] = d.F.data() + 6 * (nv + c);
+    F2[k] = d.F.data() + 6 * (2 * nv + c);
+  }
+  // Each output once, as a short sum over the three tangent columns (no long-lived sums).
+  for (int l = 0; l < 12; ++l) {
+    double x = 0.0, y = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      x += jr[k] * TU[k][l] + w[k] * SY[k][l];
+      y += jr[k] * SY[k][l];
+      if (l >= 6) x += w2[k] * SY[k][l - 6], y += w1[k] * SY[k][l - 6];
+    }
+    tu[l] = x;
+    sy[l] = y;
+  }
+  for (int l = 0; l < 6; ++l) {
+    double x = 0.0, y = 0.0, z = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      x += jr[k] * F0[k][l] + w[k] * F1[k][l] + w2[k] * F2[k][l];
+      y += jr[k] * F1[k][l] + w1[k] * F2[k][l];
+      z += jr[k] * F2[k][l];
+    }
+    f[l] = x;
+    f[6 + l] = y;
+    f[12 + l] = z;
+  }
+}
+
 // The same for the nv rows of the full torque Jacobian. Q is block lower-triangular in 3x3
 // blocks, and many of those blocks are zero (a free joint has 13 of 21), so the joint's columns,
 // copied to Data's scratch block, are combined three at a time with the non-zero blocks only.
-void ApplyCoordinateMapsByColumns(const Model& model, Data* d, Eigen::Ref<MatrixX> J) {
+void ApplyCoordinateMapsByColumns(const Model& model, Data* d, Eigen::Ref<MatrixX> J,
+                                  bool skip_spherical) {
   const int nv = model.nv();
   const Eigen::Index rows = J.rows();
   assert(rows <= d->map_scratch.rows());
@@ -63,6 +118,10 @@ void ApplyCoordinateMapsByColumns(const Model& model, Data* d, Eigen::Ref<Matrix
     const int m = L.nv;  // 3-column groups: m / 3 per variable block, m in all
     const CoordinateMap& Q = d->Q[k];
     auto in = d->map_scratch.topRows(rows);
+    if (model.joint_type(k) == JointType::kSpherical) {
+      if (!skip_spherical) MapSphericalColumns(Q, nv, L.idx_v, J);
+      continue;
+    }
     int col[6];
     for (int g = 0; g < m; ++g) {
       col[g] = (g / (m / 3)) * nv + L.idx_v + 3 * (g % (m / 3));
@@ -248,17 +307,33 @@ void GetTorqueJacobian(const Model& model, Data* d, JacobianVariables vars,
   const double* psidot_block = dtau.col(2 * nv).data();
   const internal::TorqueColumnKernels& kernels =
       internal::TorqueColumnKernelsFor(internal::SelectedIsa());
+  // With coordinates, the columns of a spherical joint are mapped before the kernels run: each
+  // column is linear in its terms (T, U; S, Y; F), so Q is applied to those (a few 6- and
+  // 12-vectors) instead of to nv rows. The psidot entries of ancestor rows then come from S_r . F
+  // (Eq. 78), not from the mass-matrix symmetry, which holds for tangent columns only.
+  bool premap = false;
+  if (vars == JacobianVariables::kCoordinates)
+    for (const int k : d->mapped_links) premap |= model.joint_type(k) == JointType::kSpherical;
+  double tu_m[12], sy_m[12], f_m[18];
   for (int k = 0; k < model.num_links(); ++k) {
     const Link& L = model.link(k);
     if (L.nv == 0) continue;
     int end = 0;
     const bool contiguous = SubtreeCoordinates(model, k, &end);
+    const bool mapped = premap && model.joint_type(k) == JointType::kSpherical;
     for (int c = L.idx_v; c < L.idx_v + L.nv; ++c) {
       double* th = dtau.col(c).data();
       double* ps = dtau.col(nv + c).data();
       double* pd = dtau.col(2 * nv + c).data();
       const double* tu = d->TU.col(c).data();
       const double* sy = d->SY.col(c).data();
+      const double* f0 = d->F.col(c).data();
+      const double* f1 = d->F.col(nv + c).data();
+      const double* f2 = d->F.col(2 * nv + c).data();
+      if (mapped) {
+        MapSphericalColumnTerms(d->Q[k], *d, nv, L.idx_v, c - L.idx_v, tu_m, sy_m, f_m);
+        tu = tu_m, sy = sy_m, f0 = f_m, f1 = f_m + 6, f2 = f_m + 12;
+      }
       if (contiguous) {
         kernels.subtree_rows(BA, nv, tu, sy, L.idx_v, end, th, ps, pd);
       } else {
@@ -268,11 +343,17 @@ void GetTorqueJacobian(const Model& model, Data* d, JacobianVariables vars,
           kernels.subtree_rows(BA, nv, tu, sy, Li.idx_v, Li.idx_v + Li.nv, th, ps, pd);
         }
       }
-      const double* f0 = d->F.col(c).data();
-      const double* f1 = d->F.col(nv + c).data();
       const auto ancestor_rows = [&](int r0, int r1) {
         kernels.ancestor_rows(ST, nv, f0, f1, r0, r1, th, ps);
-        for (int r = r0; r < r1; ++r) pd[r] = psidot_block[r * stride + c];
+        if (premap) {
+          for (int r = r0; r < r1; ++r) {
+            double x = 0.0;
+            for (int l = 0; l < 6; ++l) x += ST[l * nv + r] * f2[l];
+            pd[r] = x;
+          }
+        } else {
+          for (int r = r0; r < r1; ++r) pd[r] = psidot_block[r * stride + c];
+        }
       };
       if (chain) {
         ancestor_rows(0, L.idx_v);
@@ -295,7 +376,8 @@ void GetTorqueJacobian(const Model& model, Data* d, JacobianVariables vars,
     }
   }
   internal::AddCoupledTorqueTerms(model, *d, 0, nv, dtau);
-  if (vars == JacobianVariables::kCoordinates) ApplyCoordinateMapsByColumns(model, d, dtau);
+  if (vars == JacobianVariables::kCoordinates)
+    ApplyCoordinateMapsByColumns(model, d, dtau, /*skip_spherical=*/premap);
 }
 
 void GetTorqueJacobianTransposeProduct(const Model& model, Data* d,

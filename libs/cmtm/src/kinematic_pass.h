@@ -9,6 +9,7 @@
 #include "motid/model/model.h"
 #include "motid/spatial/inertia.h"
 #include "motid/spatial/motion.h"
+#include "motid/spatial/so3_kernels.h"
 
 namespace motid::internal {
 
@@ -101,6 +102,45 @@ inline void JointVelocity(const Model& model, int i, const double* q, const doub
   }
 }
 
+/// The relative pose A_i^{p(i)} and psi, psidot of the joint of link i together, so that a
+/// rotation-vector joint evaluates its trigonometry once (ComputeSo3Motion).
+inline void RelativePoseAndRates(const Model& model, int i, const double* q, const double* qd,
+                                 const double* qdd, Transform* T, double* psi, double* psidot) {
+  using CMap3 = Eigen::Map<const Vector3>;
+  const Link& L = model.link(i);
+  switch (model.joint_type(i)) {
+    case JointType::kSpherical: {
+      Vector3 w, wdot;
+      if (L.placement.R == Matrix3::Identity()) {
+        So3Motion(CMap3(q), CMap3(qd), CMap3(qdd), &T->R, &w, &wdot);
+      } else {
+        Matrix3 RJ;
+        So3Motion(CMap3(q), CMap3(qd), CMap3(qdd), &RJ, &w, &wdot);
+        T->R.noalias() = L.placement.R * RJ;
+      }
+      T->p = L.placement.p;
+      Eigen::Map<Vector3>{psi} = w;
+      Eigen::Map<Vector3>{psidot} = wdot;
+      return;
+    }
+    case JointType::kFree: {
+      Matrix3 RJ;
+      FreeJointMotion(q, qd, qdd, &RJ, psi, psidot);
+      T->R.noalias() = L.placement.R * RJ;
+      T->p = L.placement.p;
+      T->p.noalias() += L.placement.R * CMap3(q);
+      return;
+    }
+    case JointType::kCoupled:  // its rates come with K(q) (SetCoupledJointMotion)
+      RelativePose(model, i, q, T);
+      return;
+    default:
+      RelativePose(model, i, q, T);
+      JointVelocity(model, i, q, qd, qdd, psi, psidot);
+      return;
+  }
+}
+
 /// Forward pass: relative poses, psi/psidot, v, vdot (and world poses if kWorldPoses, link forces
 /// f_i = f_joint_i of Eq. 13 if kForces), with base twist zero and base acceleration `vdot0`.
 template <bool kWorldPoses, bool kForces>
@@ -110,14 +150,19 @@ void ForwardPass(const Model& model, const double* q, const double* qd, const do
   for (int i = 0; i < n; ++i) {
     const int iv = model.link(i).idx_v;
     Transform& rel = data->pose_rel[i];
-    RelativePose(model, i, q + iv, &rel);
+    const JointType type = model.joint_type(i);
+    if (type == JointType::kRevolute || type == JointType::kFixed || type == JointType::kPrismatic)
+      RelativePose(model, i, q + iv, &rel);
+    else
+      RelativePoseAndRates(model, i, q + iv, qd + iv, qdd + iv, &rel, data->psi.data() + iv,
+                           data->psidot.data() + iv);
     const int p = model.parent(i);
     if constexpr (kWorldPoses) data->pose[i] = p < 0 ? rel : data->pose[p] * rel;
     Vector6& v = data->v[i];
     Vector6& vdot = data->vdot[i];
     const Vector6& vp_parent = p < 0 ? Vector6::Zero().eval() : data->v[p];
     const Vector6& ap_parent = p < 0 ? vdot0 : data->vdot[p];
-    if (model.joint_type(i) == JointType::kRevolute) {
+    if (type == JointType::kRevolute) {
       // K = [0; a]: v = A^-1 v_p + [0; a qd], vdot = A^-1 vdot_p + (A^-1 v_p) . [0; a qd] +
       // [0; a qdd] (Eqs. 46, 48) with 3-vector operations only.
       const Vector3& a = model.joint_axis(i);
@@ -141,13 +186,40 @@ void ForwardPass(const Model& model, const double* q, const double* qd, const do
       Vector6& vdot_rel = data->vdot_rel[i];
       vdot_rel.head<3>().setZero();
       vdot_rel.tail<3>() = a * qdd[iv];
+    } else if (type == JointType::kSpherical) {
+      // K psi = [0; w]: the same 3-vector operations with w = psi, wdot = psidot (written out
+      // like the revolute branch: one shared helper measured 5 % slower on revolute chains).
+      const Eigen::Map<const Vector3> w_rel(data->psi.data() + iv);
+      const Eigen::Map<const Vector3> wdot_rel(data->psidot.data() + iv);
+      const Matrix3& R = rel.R;
+      const Vector3 x_lin =
+          R.transpose() * (vp_parent.head<3>() - rel.p.cross(vp_parent.tail<3>()));
+      const Vector3 x_ang = R.transpose() * vp_parent.tail<3>();
+      const Vector3 y_lin =
+          R.transpose() * (ap_parent.head<3>() - rel.p.cross(ap_parent.tail<3>()));
+      const Vector3 y_ang = R.transpose() * ap_parent.tail<3>();
+      v.head<3>() = x_lin;
+      v.tail<3>() = x_ang + w_rel;
+      vdot.head<3>() = y_lin + x_lin.cross(w_rel);
+      vdot.tail<3>() = y_ang + x_ang.cross(w_rel) + wdot_rel;
+      Vector6& v_rel = data->v_rel[i];
+      v_rel.head<3>().setZero();
+      v_rel.tail<3>() = w_rel;
+      Vector6& vdot_rel = data->vdot_rel[i];
+      vdot_rel.head<3>().setZero();
+      vdot_rel.tail<3>() = wdot_rel;
+    } else if (type == JointType::kFixed) {
+      v = rel.ActInverse(vp_parent);  // K is empty: Eqs. 46, 48 without joint terms
+      vdot = rel.ActInverse(ap_parent);
+      data->v_rel[i].setZero();
+      data->vdot_rel[i].setZero();
     } else {
       double* psi = data->psi.data() + iv;
       double* psidot = data->psidot.data() + iv;
-      if (model.joint_type(i) == JointType::kCoupled) {
+      if (type == JointType::kCoupled) {
         SetCoupledJointMotion(model, i, q, qd, qdd, data);
       } else {
-        JointVelocity(model, i, q + iv, qd + iv, qdd + iv, psi, psidot);
+        if (type != JointType::kFree) JointVelocity(model, i, q + iv, qd + iv, qdd + iv, psi, psidot);
         data->v_rel[i] = ApplyK(model, i, psi);
         data->vdot_rel[i] = ApplyK(model, i, psidot);
       }

@@ -4,6 +4,7 @@
 
 #include "motid/spatial/skew.h"
 #include "motid/spatial/so3.h"
+#include "motid/spatial/so3_kernels.h"
 
 namespace motid {
 
@@ -109,22 +110,15 @@ void ComputeJointVelocity(const Joint& joint, const double* q, const double* qd,
       }
       return;
     case JointType::kSpherical: {
-      Matrix3 Jr, Jdot;
-      ComputeRightJacobianAndRate(CMap3(q), CMap3(qd), &Jr, &Jdot);
-      Map3{psi} = Jr * CMap3(qd);
-      Map3{psidot} = Jr * CMap3(qdd) + Jdot * CMap3(qd);
+      Vector3 w, wdot;
+      ComputeSo3Motion(CMap3(q), CMap3(qd), CMap3(qdd), nullptr, &w, &wdot);
+      Map3{psi} = w;
+      Map3{psidot} = wdot;
       return;
     }
     case JointType::kFree: {
-      Matrix3 Jr, Jdot;
-      ComputeRightJacobianAndRate(CMap3(q + 3), CMap3(qd + 3), &Jr, &Jdot);
-      const Matrix3 Rt = ExpSO3(CMap3(q + 3)).transpose();
-      const Vector3 u = Rt * CMap3(qd);
-      const Vector3 w = Jr * CMap3(qd + 3);
-      Map3{psi} = u;
-      Map3{psi + 3} = w;
-      Map3{psidot} = Rt * CMap3(qdd) - w.cross(u);
-      Map3{psidot + 3} = Jr * CMap3(qdd + 3) + Jdot * CMap3(qd + 3);
+      Matrix3 R;
+      internal::FreeJointMotion(q, qd, qdd, &R, psi, psidot);
       return;
     }
   }
@@ -155,8 +149,11 @@ void ComputeCoordinateMap(const Joint& joint, const double* q, const double* qd,
     case JointType::kFree: {
       // Column blocks: [dt, dr | dtd, drd | dtdd, drdd]; rows: [dtheta | dpsi | dpsidot], each
       // [linear; angular].
-      const So3Derivatives d = ComputeSo3Derivatives(CMap3(q + 3), CMap3(qd + 3), CMap3(qdd + 3));
-      const Matrix3 Rt = ExpSO3(CMap3(q + 3)).transpose();
+      So3Derivatives d;
+      Matrix3 R;
+      ComputeSo3MotionAndDerivatives(CMap3(q + 3), CMap3(qd + 3), CMap3(qdd + 3), &R, nullptr,
+                                     nullptr, &d);
+      const Matrix3 Rt = R.transpose();
       const Vector3 u = Rt * CMap3(qd);  // linear body velocity
       const Vector3 a = Rt * CMap3(qdd);
       const Vector3 w = d.Jr * CMap3(qd + 3);
