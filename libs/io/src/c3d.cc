@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "c3d_binary.h"
+#include "c3d_layout.h"
 #include "motid/model/error.h"
 #include "text_util.h"
 
@@ -70,11 +71,15 @@ class Parser {
   void ReadAnalog(C3dData* data, std::size_t data_offset, std::size_t frame_bytes,
                   Eigen::Index frames, int points, int channels, int samples) const;
   void ReadForcePlatforms(C3dData* data, double to_metres) const;
+  // A warning when `labels` names (LABELS, LABELS2, ...) do not match `count` items.
+  void WarnLabelCount(std::size_t labels, std::size_t count, std::string_view field,
+                      std::string_view items, std::vector<std::string>* warnings) const;
 
   std::span<const std::uint8_t> bytes_;
   std::string name_;
   internal::C3dCodec codec_;
   std::vector<C3dParameter> params_;
+  std::size_t records_end_ = 0;  // just past the last parameter record
 };
 
 void Parser::ParseParameters(std::size_t begin, std::size_t end) {
@@ -156,10 +161,12 @@ void Parser::ParseParameters(std::size_t begin, std::size_t end) {
         const std::size_t dlen = std::min<std::size_t>(bytes_[p], next - p - 1);
         param.description =
             TrimStored(std::string(reinterpret_cast<const char*>(bytes_.data() + p + 1), dlen));
+        p += 1 + dlen;
       }
       params_.push_back(std::move(param));
       group_ids.push_back(id);
     }
+    records_end_ = std::max(records_end_, step == 0 ? std::min(p, end) : next);
     if (step == 0) break;
     pos = next;
   }
@@ -312,6 +319,18 @@ void Parser::ReadAnalog(C3dData* data, std::size_t data_offset, std::size_t fram
   }
 }
 
+void Parser::WarnLabelCount(std::size_t labels, std::size_t count, std::string_view field,
+                            std::string_view items, std::vector<std::string>* warnings) const {
+  if (labels == count || count == 0) return;
+  const std::string n = std::to_string(labels), c = std::to_string(count);
+  warnings->push_back(name_ + ": " + std::string(field) + " has " + n + " labels for " + c + " " +
+                      std::string(items) + "; " +
+                      (labels > count
+                           ? "the last " + std::to_string(labels - count) + " labels are ignored"
+                           : std::string(items) + " " + std::to_string(labels + 1) + ".." + c +
+                                 " are named by number"));
+}
+
 void Parser::ReadForcePlatforms(C3dData* data, double to_metres) const {
   const std::optional<std::uint64_t> used = Count("FORCE_PLATFORM", "USED");
   if (!used || *used == 0) return;
@@ -407,9 +426,7 @@ C3dData Parser::Parse() {
   const std::uint64_t header_data_start = codec_.U16(h + 16);
   const double header_rate = codec_.Real(h + 20);
 
-  // Points and storage.
-  const std::uint64_t points = Count("POINT", "USED").value_or(header_points);
-  if (points > 65535) Fail(Find("POINT", "USED")->offset, "POINT:USED", "more than 65535 points");
+  // Storage.
   const std::optional<double> scale_param = Real("POINT", "SCALE");
   const double scale = scale_param.value_or(header_scale);
   const std::size_t scale_at = scale_param ? Find("POINT", "SCALE")->offset : 12;
@@ -424,6 +441,22 @@ C3dData Parser::Parse() {
     Fail(rate_param ? Find("POINT", "RATE")->offset : 20, "POINT:RATE",
          "must be positive and finite, got " + internal::FormatShortest(rate));
 
+  // Layout: point count, data start and frames from the header and the parameters.
+  internal::C3dLayoutSources sources;
+  sources.name = name_;
+  sources.file_size = size;
+  sources.parameters_end = records_end_;
+  sources.word = data.float_storage ? 4 : 2;
+  sources.analog_words = analog_words;
+  sources.header_points = {header_points, 2};
+  if (const std::optional<std::uint64_t> used = Count("POINT", "USED")) {
+    if (*used > 65535) Fail(Find("POINT", "USED")->offset, "POINT:USED", "more than 65535 points");
+    sources.used = internal::C3dValue{*used, Find("POINT", "USED")->offset};
+  }
+  sources.header_data_start = {header_data_start, 16};
+  if (const std::optional<std::uint64_t> start = Count("POINT", "DATA_START"); start && *start > 0)
+    sources.data_start = internal::C3dValue{*start, Find("POINT", "DATA_START")->offset};
+  sources.header_frames = {first_frame == 0 ? 1 : first_frame, last_frame, 8};
   // Frames: 16-bit header counts, or the 32-bit TRIAL fields that replace them in long files.
   const C3dParameter* start_field = Find("TRIAL", "ACTUAL_START_FIELD");
   const C3dParameter* end_field = Find("TRIAL", "ACTUAL_END_FIELD");
@@ -437,15 +470,12 @@ C3dData Parser::Parse() {
       };
       return word(0) | word(1) << 16;
     };
-    first_frame = field(*start_field);
-    last_frame = field(*end_field);
+    const std::uint64_t first = field(*start_field);
+    sources.trial_frames =
+        internal::C3dFrameRange{first == 0 ? 1 : first, field(*end_field), end_field->offset};
   }
-  if (first_frame == 0) first_frame = 1;
-  if (last_frame + 1 < first_frame)
-    Fail(8, "last frame",
-         "frame " + std::to_string(last_frame) + " is before the first frame " +
-             std::to_string(first_frame));
-  const std::uint64_t frames = last_frame + 1 - first_frame;
+  if (const std::optional<std::uint64_t> f = Count("POINT", "FRAMES"))
+    sources.point_frames = internal::C3dValue{*f, Find("POINT", "FRAMES")->offset};
 
   // Analog layout.
   std::uint64_t channels = Count("ANALOG", "USED").value_or(0);
@@ -462,21 +492,14 @@ C3dData Parser::Parse() {
          std::to_string(analog_words) + " analog words per frame but ANALOG:USED is 0 or absent");
   }
 
-  // Data section: every count is checked against the bytes present before anything is sized.
-  const std::uint64_t data_start = Count("POINT", "DATA_START").value_or(0) > 0
-                                       ? *Count("POINT", "DATA_START")
-                                       : header_data_start;
-  if (data_start < 2)
-    Fail(16, "POINT:DATA_START", "data block " + std::to_string(data_start) + " (must be >= 2)");
-  const std::uint64_t data_offset = (data_start - 1) * kBlock;
-  const std::uint64_t word = data.float_storage ? 4 : 2;
-  const std::uint64_t frame_bytes = (4 * points + analog_words) * word;
-  const std::uint64_t available = data_offset <= size ? size - data_offset : 0;
-  if (frame_bytes > 0 ? frames > available / frame_bytes : frames > size)
-    Fail(std::min<std::uint64_t>(data_offset, size), "frames",
-         std::to_string(frames) + " frames of " + std::to_string(frame_bytes) +
-             " bytes from byte " + std::to_string(data_offset) + " need more than the " +
-             std::to_string(size) + " bytes of the file");
+  // Every count is checked against the bytes present before anything is sized.
+  const internal::C3dLayout layout = internal::ResolveC3dLayout(sources, &data.warnings);
+  const std::uint64_t points = layout.points;
+  first_frame = layout.first_frame;
+  last_frame = layout.last_frame;
+  const std::uint64_t frames = layout.frames();
+  const std::uint64_t data_offset = (layout.data_start - 1) * kBlock;
+  const std::uint64_t frame_bytes = (4 * points + analog_words) * sources.word;
 
   if (last_frame > static_cast<std::uint64_t>(std::numeric_limits<int>::max()))
     Fail(8, "last frame", "frame numbers exceed the supported range");
@@ -496,6 +519,7 @@ C3dData Parser::Parse() {
   m.source_units = unit;
   m.rate = rate;
   m.labels = Strings("POINT", "LABELS");
+  WarnLabelCount(m.labels.size(), points, "POINT:LABELS", "points", &data.warnings);
   m.labels.resize(points);
   for (std::size_t j = 0; j < points; ++j)
     if (m.labels[j].empty()) m.labels[j] = "POINT" + std::to_string(j + 1);
@@ -513,6 +537,7 @@ C3dData Parser::Parse() {
   C3dAnalog& a = data.analog;
   a.samples_per_frame = static_cast<int>(samples);
   a.labels = Strings("ANALOG", "LABELS");
+  WarnLabelCount(a.labels.size(), channels, "ANALOG:LABELS", "channels", &data.warnings);
   a.labels.resize(channels);
   for (std::size_t c = 0; c < channels; ++c)
     if (a.labels[c].empty()) a.labels[c] = "ANALOG" + std::to_string(c + 1);

@@ -23,6 +23,7 @@ const char kDir[] = "data/mocap/opensim-c3d-walking5/";
 TEST(C3dReference, StructureMatchesTheDatasetDescription) {
   MOTID_SHARED_FILE_OR_SKIP(path, std::string(kDir) + "walking5.c3d");
   const C3dData c = ReadC3d(path);
+  EXPECT_TRUE(c.warnings.empty()) << c.warnings.front();
   EXPECT_EQ(c.processor, C3dProcessor::kIntel);
   EXPECT_TRUE(c.float_storage);
   EXPECT_FLOAT_EQ(c.point_scale, -0.01);

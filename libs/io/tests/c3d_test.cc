@@ -251,6 +251,7 @@ TEST(C3d, RejectsBadFilesNamingOffsetAndField) {
       {"bad data type", [&](auto* b) { (*b)[used - 2] = 3; }, {"POINT", "USED", "data type 3"}},
       {"absurd frames",
        [&](auto* b) {
+         set16(b, 8, 65535);  // the header's count saturated: TRIAL holds the frames
          set16(b, end, 65535);
          set16(b, end + 2, 32767);
        },
@@ -260,8 +261,19 @@ TEST(C3d, RejectsBadFilesNamingOffsetAndField) {
          set16(b, start, 9);
          set16(b, end, 2);
        },
+       {"TRIAL:ACTUAL_END_FIELD", "before the first frame"}},
+      {"header frames before first",
+       [&](auto* b) {
+         set16(b, 6, 9);
+         set16(b, 8, 2);
+       },
        {"byte 8:", "last frame"}},
-      {"absurd points", [&](auto* b) { set16(b, used, 30000); }, {"frames", "need more than"}},
+      {"absurd points",
+       [&](auto* b) {
+         set16(b, 2, 30000);
+         set16(b, used, 30000);
+       },
+       {"frames", "need more than"}},
       {"zero scale", [&](auto* b) { PutFloat(b, scale, 0.0f); }, {"POINT:SCALE", "non-zero"}},
       {"NaN scale", [&](auto* b) { PutFloat(b, scale, std::nanf("")); }, {"POINT:SCALE"}},
       {"unknown units",
@@ -289,6 +301,7 @@ TEST(C3d, RejectsBadFilesNamingOffsetAndField) {
 TEST(C3d, AbsurdCountsFailFastWithoutAllocating) {
   std::vector<std::uint8_t> b = EncodeC3d(MakeData(), {.analog_samples_per_frame = 2});
   const std::size_t end = ValueOffset(b, "TRIAL", "ACTUAL_END_FIELD");
+  b[8] = b[9] = 0xff;  // the header's count saturated: TRIAL holds the frames
   b[end] = b[end + 1] = b[end + 2] = 0xff;
   b[end + 3] = 0x7f;
   const auto t0 = std::chrono::steady_clock::now();

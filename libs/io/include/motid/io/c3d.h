@@ -91,14 +91,24 @@ struct C3dData {
   std::vector<ForcePlatform> force_platforms;
   std::string x_screen, y_screen;  ///< POINT:X_SCREEN / Y_SCREEN, e.g. "+X", "+Z"; may be empty
   std::vector<C3dParameter> parameters;  ///< every parameter in file order
+  /// What the reader decided where the header and the parameter section disagree (point count,
+  /// data start, frame range, POINT:FRAMES, label counts), one line each naming the file and
+  /// the fields and saying which source was used. Callers show them to the user (stderr).
+  std::vector<std::string> warnings;
 
   /// First parameter `group`:`name` (case-insensitive), or nullptr.
   const C3dParameter* FindParameter(std::string_view group, std::string_view name) const;
 };
 
 /// Reads a C3D file.
+/// Where the header and the parameters disagree on the layout (POINT:USED against the header's
+/// point count, POINT:DATA_START against the header's data block, the TRIAL frame fields against
+/// the header's first and last frame), the combination whose data fill the file up to its last
+/// 512-byte block is read and C3dData::warnings says so; a file where no combination, or more
+/// than one, fits that way is rejected. A data start inside the parameter section is never used.
 /// @throws motid::Error naming the file, the byte offset and the field at fault (bad key or
-/// processor byte, truncated sections, counts that the file size cannot hold, bad parameters).
+/// processor byte, truncated sections, counts that the file size cannot hold, bad parameters,
+/// a layout that cannot be decided).
 C3dData ReadC3d(const std::filesystem::path& path);
 
 /// As above, from bytes in memory; `name` is used in error messages.
