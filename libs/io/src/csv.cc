@@ -76,6 +76,8 @@ std::string QuoteIfNeeded(const std::string& s, char delimiter) {
 
 }  // namespace
 
+bool IsTimeLabel(std::string_view label) { return internal::IsTimeLabel(label); }
+
 TimeTable ReadCsv(std::istream& in, std::string_view name, const CsvOptions& options) {
   CheckDelimiter(options.delimiter, "ReadCsv");
   internal::LineReader reader(in, name);
@@ -97,7 +99,9 @@ TimeTable ReadCsv(std::istream& in, std::string_view name, const CsvOptions& opt
         const std::string v = internal::ToLower(value);
         if (v != "yes" && v != "no" && v != "true" && v != "false")
           throw TextError(name, reader.line(), key, "expected yes or no, got '" + value + "'");
-        table.in_degrees = v == "yes" || v == "true";
+        table.in_degrees = InDegrees(
+            v == "yes" || v == "true" ? InDegrees::State::kYes : InDegrees::State::kNo,
+            std::string(name) + ":" + std::to_string(reader.line()) + ": # " + key + "=" + value);
       } else if (!key.empty()) {
         table.metadata.emplace_back(key, value);
       }
@@ -106,6 +110,11 @@ TimeTable ReadCsv(std::istream& in, std::string_view name, const CsvOptions& opt
     const std::vector<std::string> cells = SplitCsv(line, options.delimiter, name, reader.line());
     const std::vector<std::string_view> views(cells.begin(), cells.end());
     if (!have_labels) {
+      if (options.require_time_column && !views.empty() && !internal::IsTimeLabel(views[0]))
+        throw TextError(name, reader.line(), "labels",
+                        "the first of the " + std::to_string(views.size()) +
+                            " columns must be time (labelled time or t), got '" +
+                            std::string(views[0]) + "'");
       builder.SetLabels(views, reader.line(), &table);
       have_labels = true;
     } else {
@@ -114,6 +123,8 @@ TimeTable ReadCsv(std::istream& in, std::string_view name, const CsvOptions& opt
   }
   if (in.bad()) throw TextError(name, reader.line(), "", "read failed");
   if (!have_labels) throw TextError(name, reader.line(), "header", "no header row");
+  if (!table.in_degrees.known())
+    table.in_degrees.reason = std::string(name) + ": no '# inDegrees=' comment line";
   builder.Finish(&table);
   return table;
 }
@@ -129,7 +140,8 @@ void WriteCsv(std::ostream& out, const TimeTable& table, const CsvOptions& optio
   internal::CheckWritable(table, "WriteCsv", "\r\n", options.significant_digits);
   const char d = options.delimiter;
   if (options.write_comments) {
-    out << "# inDegrees=" << (table.in_degrees ? "yes" : "no") << "\n";
+    // Only a known unit is written; marker tables and others without angles have none.
+    if (table.in_degrees.known()) out << "# inDegrees=" << table.in_degrees.Text() << "\n";
     for (const auto& [k, v] : table.metadata) {
       if (internal::ToLower(k) == "indegrees") continue;
       if (k.empty() || k.find_first_of("=\r\n") != std::string::npos ||

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <optional>
 #include <set>
 
@@ -208,6 +209,38 @@ MarkerSet ReadMarkerSet(const std::filesystem::path& path) {
   std::ifstream in;
   internal::OpenForReading(path, &in);
   return ReadMarkerSet(in, internal::DisplayName(path));
+}
+
+std::vector<std::string> MapMarkerLabels(const std::vector<std::string>& labels,
+                                         const std::vector<MarkerMapEntry>& map) {
+  std::map<std::string, const MarkerMapEntry*> by_label, by_target;
+  for (const MarkerMapEntry& e : map) {
+    if (const auto [it, added] = by_label.emplace(e.label, &e); !added)
+      throw Error(e.where + ": label '" + e.label + "' is mapped twice (also at " +
+                  it->second->where + ")");
+    if (const auto [it, added] = by_target.emplace(e.marker, &e); !added)
+      throw Error(e.where + ": '" + e.label + "' and '" + it->second->label + "' (at " +
+                  it->second->where + ") both map to marker '" + e.marker + "'");
+  }
+  std::vector<std::string> out;
+  out.reserve(labels.size());
+  std::map<std::string, std::size_t> taken;  // marker name -> index of the label that feeds it
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    const auto it = by_label.find(labels[i]);
+    out.push_back(it == by_label.end() ? labels[i] : it->second->marker);
+    if (const auto [t, added] = taken.emplace(out.back(), i); !added) {
+      const std::string& other = labels[t->second];
+      const auto mine = by_label.find(labels[i]), theirs = by_label.find(other);
+      if (mine == by_label.end() && theirs == by_label.end())
+        throw Error("MapMarkerLabels: label '" + labels[i] + "' appears twice in the data");
+      const MarkerMapEntry& e = *(mine != by_label.end() ? mine : theirs)->second;
+      throw Error(e.where + ": '" + e.label + "' maps to '" + out.back() +
+                  "', which the file also has as label '" +
+                  (mine != by_label.end() ? other : labels[i]) +
+                  "': two columns would feed one marker");
+    }
+  }
+  return out;
 }
 
 std::string MarkerSetToYaml(const MarkerSet& set) {

@@ -30,12 +30,25 @@ HeaderCount ParseHeaderCount(const internal::LineReader& r, std::string_view key
   return {*v, r.line()};
 }
 
+// A free-text header line that names the unit of the angles, as OpenSim writes "Angles are in
+// degrees." in .mot files without an inDegrees line: true for degrees, false for radians.
+std::optional<bool> AngleUnitInWords(std::string_view text) {
+  const std::string t = internal::ToLower(text);
+  if (t.find("angle") == std::string::npos) return std::nullopt;
+  const bool degrees = t.find("in degrees") != std::string::npos;
+  const bool radians = t.find("in radians") != std::string::npos;
+  if (degrees == radians) return std::nullopt;
+  return degrees;
+}
+
 }  // namespace
 
 TimeTable ReadOpenSimTable(std::istream& in, std::string_view name) {
   internal::LineReader reader(in, name);
   TimeTable table;
   HeaderCount rows, columns;
+  InDegrees stated, words;  // from an inDegrees line, from the header's text
+  long long words_line = 0;
   std::string line;
   bool ended = false;
   while (reader.Next(&line)) {
@@ -46,7 +59,14 @@ TimeTable ReadOpenSimTable(std::istream& in, std::string_view name) {
     }
     const std::size_t eq = t.find('=');
     if (eq == std::string_view::npos) {
-      if (reader.line() == 1) table.name = std::string(t);
+      if (reader.line() == 1) {
+        table.name = std::string(t);
+      } else if (const std::optional<bool> d = AngleUnitInWords(t)) {
+        words = InDegrees(*d ? InDegrees::State::kYes : InDegrees::State::kNo,
+                          std::string(name) + ":" + std::to_string(reader.line()) +
+                              ": header text '" + std::string(t) + "'");
+        words_line = reader.line();
+      }
       continue;  // free text
     }
     const std::string key(internal::Trim(t.substr(0, eq)));
@@ -58,10 +78,12 @@ TimeTable ReadOpenSimTable(std::istream& in, std::string_view name) {
       columns = ParseHeaderCount(reader, key, value);
     } else if (lower == "indegrees") {
       const std::string v = internal::ToLower(value);
+      const std::string why = std::string(name) + ":" + std::to_string(reader.line()) + ": " + key +
+                              "=" + std::string(value);
       if (v == "yes" || v == "true") {
-        table.in_degrees = true;
+        stated = InDegrees(InDegrees::State::kYes, why);
       } else if (v == "no" || v == "false") {
-        table.in_degrees = false;
+        stated = InDegrees(InDegrees::State::kNo, why);
       } else {
         throw TextError(name, reader.line(), key,
                         "expected yes or no, got '" + std::string(value) + "'");
@@ -72,6 +94,18 @@ TimeTable ReadOpenSimTable(std::istream& in, std::string_view name) {
   }
   if (in.bad()) throw TextError(name, reader.line(), "", "read failed");
   if (!ended) throw TextError(name, reader.line(), "endheader", "no 'endheader' line");
+  if (stated.known() && words.known() && !(stated == words))
+    throw TextError(name, words_line, "inDegrees",
+                    "the header text says angles are in " +
+                        std::string(words ? "degrees" : "radians") + " but " + stated.reason);
+  if (stated.known())
+    table.in_degrees = stated;
+  else if (words.known())
+    table.in_degrees = words;
+  else
+    table.in_degrees = InDegrees(
+        InDegrees::State::kUnknown,
+        std::string(name) + ": no inDegrees line and no header text naming the angle unit");
 
   internal::TableBuilder builder(name);
   bool have_labels = false;
@@ -126,7 +160,8 @@ void WriteOpenSimTable(std::ostream& out, const TimeTable& table, std::string_vi
   out << "version=" << (version.empty() ? "1" : version) << "\n";
   out << "nRows=" << table.num_rows() << "\n";
   out << "nColumns=" << table.num_columns() + 1 << "\n";
-  out << "inDegrees=" << (table.in_degrees ? "yes" : "no") << "\n";
+  // An unknown unit stays unknown: no inDegrees line rather than a guess.
+  if (table.in_degrees.known()) out << "inDegrees=" << table.in_degrees.Text() << "\n";
   for (const auto& [k, v] : table.metadata) {
     const std::string lower = internal::ToLower(k);
     if (lower == "version" || lower == "nrows" || lower == "ncolumns" || lower == "indegrees")

@@ -1,5 +1,6 @@
 #include "table_util.h"
 
+#include <cctype>
 #include <cmath>
 #include <set>
 
@@ -7,6 +8,14 @@
 #include "text_util.h"
 
 namespace motid::internal {
+
+bool IsTimeLabel(std::string_view label) {
+  const std::string l = ToLower(Trim(label));
+  if (l == "t" || l == "time" || l == "frame#" || l == "times") return true;
+  // "time_s", "time [s]", "time(s)", "Time (s)"
+  return l.size() > 4 && l.compare(0, 4, "time") == 0 &&
+         !std::isalpha(static_cast<unsigned char>(l[4]));
+}
 
 void TableBuilder::SetLabels(std::vector<std::string_view> cells, long long line,
                              TimeTable* table) {
@@ -34,7 +43,17 @@ void TableBuilder::AddRow(std::vector<std::string_view> cells, long long line) {
   if (!t || !std::isfinite(*t))
     throw TextError(name_, line, labels_[0],
                     "expected a finite number, got '" + std::string(cells[0]) + "'");
+  if (!times_.empty() && *t < times_.back())
+    throw TextError(
+        name_, line, labels_[0],
+        "time runs backwards: " + FormatShortest(*t) + " after " + FormatShortest(times_.back()) +
+            " on line " + std::to_string(last_line_) +
+            (IsTimeLabel(labels_[0]) ? std::string()
+                                     : " (the first of the " + std::to_string(labels_.size()) +
+                                           " columns is read as time, and '" + labels_[0] +
+                                           "' does not look like a time column)"));
   times_.push_back(*t);
+  last_line_ = line;
   for (std::size_t j = 1; j < width; ++j) {
     if (cells[j].empty()) {
       values_.push_back(std::nan(""));

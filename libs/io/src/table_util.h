@@ -9,6 +9,10 @@
 
 namespace motid::internal {
 
+/// True for labels that name a time column: "time", "t", "times", "Frame#", or "time" followed
+/// by a non-letter ("time_s", "Time [s]"), in any case.
+bool IsTimeLabel(std::string_view label);
+
 /// Collects the rows of a table from text cells, checking each cell.
 class TableBuilder {
  public:
@@ -16,7 +20,8 @@ class TableBuilder {
 
   /// The label row: the first cell is the time column. Trailing empty cells are dropped.
   void SetLabels(std::vector<std::string_view> cells, long long line, TimeTable* table);
-  /// One data row: time (finite) then one value per label; empty cells and NaN are missing.
+  /// One data row: time (finite, not before the previous row's) then one value per label; empty
+  /// cells and NaN are missing.
   void AddRow(std::vector<std::string_view> cells, long long line);
   long long num_rows() const { return static_cast<long long>(times_.size()); }
   /// Moves the collected rows into `table`.
@@ -26,6 +31,7 @@ class TableBuilder {
   std::string name_;
   std::vector<std::string> labels_;  // including the time label
   std::vector<double> times_;
+  long long last_line_ = 0;
   std::vector<double> values_;
 };
 

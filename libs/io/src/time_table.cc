@@ -6,6 +6,10 @@
 
 namespace motid {
 
+const char* InDegrees::Text() const {
+  return state == State::kYes ? "yes" : state == State::kNo ? "no" : "unknown";
+}
+
 int TimeTable::Find(std::string_view label) const {
   for (int i = 0; i < num_columns(); ++i)
     if (labels[i] == label) return i;
@@ -38,6 +42,10 @@ void ConvertAngles(TimeTable* table, AngleUnit unit,
   }
   std::sort(columns.begin(), columns.end());
   columns.erase(std::unique(columns.begin(), columns.end()), columns.end());
+  if (!table->in_degrees.known())
+    throw Error("ConvertAngles: the angle unit of the table is not known (" +
+                table->in_degrees.reason +
+                "); say whether its angles are in degrees or radians before converting");
   const AngleUnit from = table->in_degrees ? AngleUnit::kDegree : AngleUnit::kRadian;
   const double f = AngleScale(from, unit);
   if (f != 1.0)

@@ -136,8 +136,15 @@ MarkerTrajectories ReadTrc(std::istream& in, std::string_view name, TrcHeader* h
     if (cells.size() < 2 || internal::ToLower(cells[0]) != "frame#" ||
         internal::ToLower(cells[1]) != "time")
       throw TextError(name, reader.line(), "labels", "line 4 must start with 'Frame#' and 'Time'");
-    for (std::size_t i = 2; i < cells.size(); ++i)
-      if (!cells[i].empty()) out.labels.emplace_back(cells[i]);
+    for (std::size_t i = 2; i < cells.size(); ++i) {
+      if (cells[i].empty()) continue;
+      for (std::size_t j = 0; j < out.labels.size(); ++j)
+        if (out.labels[j] == cells[i])
+          throw TextError(name, reader.line(), cells[i],
+                          "marker label given twice (markers " + std::to_string(j + 1) + " and " +
+                              std::to_string(out.labels.size() + 1) + ")");
+      out.labels.emplace_back(cells[i]);
+    }
   }
   if (static_cast<long long>(out.labels.size()) != header.num_markers)
     throw TextError(name, reader.line(), "NumMarkers",
@@ -171,6 +178,10 @@ MarkerTrajectories ReadTrc(std::istream& in, std::string_view name, TrcHeader* h
     if (!t || !std::isfinite(*t))
       throw TextError(name, reader.line(), "Time",
                       "expected a finite number, got '" + std::string(cells[1]) + "'");
+    if (!times.empty() && *t < times.back())
+      throw TextError(name, reader.line(), "Time",
+                      "time runs backwards: " + internal::FormatShortest(*t) + " after " +
+                          internal::FormatShortest(times.back()) + " on the previous data row");
     frames.push_back(static_cast<int>(*frame));
     times.push_back(*t);
     for (std::size_t j = 0; j < m; ++j) {

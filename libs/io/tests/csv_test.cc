@@ -113,5 +113,34 @@ TEST(Csv, EveryTruncationAndByteFlipEndsCleanly) {
   }
 }
 
+TEST(Csv, UnknownAngleUnitIsNeitherAssumedNorWritten) {
+  TimeTable t = Parse("time,a_x,a_y,a_z\n0,1,2,3\n");
+  EXPECT_EQ(t.in_degrees.state, InDegrees::State::kUnknown);
+  EXPECT_NE(t.in_degrees.reason.find("mem.csv: no '# inDegrees=' comment"), std::string::npos);
+  std::ostringstream out;
+  WriteCsv(out, t, {.write_comments = true});
+  EXPECT_EQ(out.str().find("inDegrees"), std::string::npos) << out.str();
+  t.in_degrees = false;
+  std::ostringstream known;
+  WriteCsv(known, t, {.write_comments = true});
+  EXPECT_EQ(known.str().rfind("# inDegrees=no\n", 0), 0u) << known.str();
+}
+
+TEST(Csv, TimeRunningBackwardsAndMissingTimeColumnsAreNamed) {
+  EXPECT_TRUE(testing::ThrowsErrorWith([&] { Parse("time,a\n0,1\n0.5,1\n0.25,1\n"); },
+                                       {"mem.csv:4:", "time", "runs backwards", "line 3"}));
+  // A marker table without a time column: the message counts all three columns.
+  EXPECT_TRUE(testing::ThrowsErrorWith([&] { Parse("a_x,a_y,a_z\n0.5,1,2\n0.25,1,2\n"); },
+                                       {"mem.csv:3:", "a_x", "first of the 3 columns"}));
+  EXPECT_TRUE(testing::ThrowsErrorWith(
+      [&] { Parse("a_x,a_y,a_z\n0,1,2\n", {.require_time_column = true}); },
+      {"mem.csv:1:", "first of the 3 columns must be time", "'a_x'"}));
+  for (const char* label : {"time", "t", "Time", "time_s", "Time [s]", "time(s)"})
+    EXPECT_TRUE(IsTimeLabel(label)) << label;
+  for (const char* label : {"a_x", "timer", "timestamp", "", "q:joint1"})
+    EXPECT_FALSE(IsTimeLabel(label)) << label;
+  EXPECT_EQ(Parse("time_s,a\n0,1\n", {.require_time_column = true}).num_rows(), 1);
+}
+
 }  // namespace
 }  // namespace motid

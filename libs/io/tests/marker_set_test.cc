@@ -157,5 +157,36 @@ TEST(MarkerSet, EveryTruncationAndByteFlipEndsCleanly) {
   }
 }
 
+TEST(MarkerSet, DuplicateTopLevelKeysNameTheLine) {
+  const std::string m = "  - {name: A, link: l, offset: [0, 0, 0]}\n";
+  EXPECT_TRUE(testing::ThrowsErrorWith([&] { Parse("units: mm\nmarkers:\n" + m + "units: m\n"); },
+                                       {"mem.yaml:4:", "units", "twice"}));
+  EXPECT_TRUE(testing::ThrowsErrorWith([&] { Parse("markers:\n" + m + "markers: []\n"); },
+                                       {"mem.yaml:3:", "markers", "twice"}));
+}
+
+TEST(MarkerSet, MarkerMapsWithOneTargetTwiceAreRejected) {
+  const std::vector<std::string> labels = {"LASI", "RASI", "SACR"};
+  EXPECT_EQ(MapMarkerLabels(labels, {{"LASI", "L.ASIS", "c.yaml:3: marker_map.LASI"}}),
+            (std::vector<std::string>{"L.ASIS", "RASI", "SACR"}));
+  EXPECT_TRUE(testing::ThrowsErrorWith(
+      [&] {
+        MapMarkerLabels(labels, {{"LASI", "ASIS", "c.yaml:3: marker_map.LASI"},
+                                 {"RASI", "ASIS", "c.yaml:4: marker_map.RASI"}});
+      },
+      {"c.yaml:4: marker_map.RASI", "'RASI' and 'LASI'", "c.yaml:3", "both map to marker 'ASIS'"}));
+  EXPECT_TRUE(testing::ThrowsErrorWith(
+      [&] {
+        MapMarkerLabels(labels, {{"LASI", "SACR", "c.yaml:3: marker_map.LASI"}});
+      },
+      {"c.yaml:3: marker_map.LASI", "maps to 'SACR'", "also has as label 'SACR'"}));
+  EXPECT_TRUE(testing::ThrowsErrorWith(
+      [&] {
+        MapMarkerLabels(labels, {{"LASI", "X", "c.yaml:3: marker_map.LASI"},
+                                 {"LASI", "Y", "c.yaml:4: marker_map.LASI"}});
+      },
+      {"c.yaml:4", "mapped twice", "c.yaml:3"}));
+}
+
 }  // namespace
 }  // namespace motid

@@ -195,5 +195,62 @@ TEST(OpenSimTable, EveryTruncationAndByteFlipEndsCleanly) {
   }
 }
 
+TEST(OpenSimTable, AngleUnitIsYesNoOrUnknownWithTheReason) {
+  const std::string rows = "endheader\ntime\tknee\n0\t90\n";
+  {
+    const TimeTable t = Parse("Coordinates\nnRows=1\n\nAngles are in degrees.\n" + rows);
+    EXPECT_EQ(t.in_degrees.state, InDegrees::State::kYes);
+    EXPECT_NE(t.in_degrees.reason.find("mem.mot:4: header text 'Angles are in degrees.'"),
+              std::string::npos)
+        << t.in_degrees.reason;
+  }
+  {
+    const TimeTable t = Parse("Coordinates\nAngles are in radians\n" + rows);
+    EXPECT_EQ(t.in_degrees.state, InDegrees::State::kNo);
+  }
+  {
+    const TimeTable t = Parse("Coordinates\ninDegrees=no\n" + rows);
+    EXPECT_EQ(t.in_degrees.state, InDegrees::State::kNo);
+    EXPECT_NE(t.in_degrees.reason.find("mem.mot:2: inDegrees=no"), std::string::npos);
+  }
+  {
+    TimeTable t = Parse("Coordinates\nnRows=1\n" + rows);
+    EXPECT_EQ(t.in_degrees.state, InDegrees::State::kUnknown);
+    EXPECT_FALSE(t.in_degrees);
+    EXPECT_NE(t.in_degrees.reason.find("no inDegrees line"), std::string::npos);
+    // Converting needs the unit; so does writing a claim about it.
+    EXPECT_TRUE(testing::ThrowsErrorWith([&] { ConvertAngles(&t, AngleUnit::kRadian, {"knee"}); },
+                                         {"ConvertAngles", "not known", "mem.mot"}));
+    std::ostringstream out;
+    WriteOpenSimTable(out, t, "t");
+    EXPECT_EQ(out.str().find("inDegrees"), std::string::npos) << out.str();
+    std::istringstream in(out.str());
+    EXPECT_EQ(ReadOpenSimTable(in, "back").in_degrees.state, InDegrees::State::kUnknown);
+  }
+  EXPECT_TRUE(testing::ThrowsErrorWith(
+      [&] { Parse("Coordinates\ninDegrees=yes\nAngles are in radians.\n" + rows); },
+      {"mem.mot:3:", "inDegrees", "radians", "mem.mot:2: inDegrees=yes"}));
+}
+
+TEST(OpenSimTable, OpenSimIkResultWithoutInDegreesLineIsInDegrees) {
+  MOTID_SHARED_FILE_OR_SKIP(path, "data/mocap/opensim-core-id-tests/subject01_walk1_ik.mot");
+  TimeTable t = ReadOpenSimTable(path);
+  ASSERT_EQ(t.in_degrees.state, InDegrees::State::kYes) << t.in_degrees.reason;
+  const double knee = t.values(0, t.Find("knee_angle_r"));
+  ConvertAngles(&t, AngleUnit::kRadian, {"knee_angle_r"});
+  EXPECT_DOUBLE_EQ(t.values(0, t.Find("knee_angle_r")), knee * M_PI / 180.0);
+  std::ostringstream out;
+  WriteOpenSimTable(out, t, "ik");
+  EXPECT_NE(out.str().find("inDegrees=no"), std::string::npos);
+}
+
+TEST(OpenSimTable, TimeRunningBackwardsIsRejected) {
+  EXPECT_TRUE(testing::ThrowsErrorWith(
+      [&] { Parse("x\nendheader\ntime\ta\n0\t1\n0.2\t1\n0.1\t1\n"); },
+      {"mem.mot:6:", "time", "runs backwards", "0.1 after 0.2 on line 5"}));
+  // Equal times are kept (repeated samples).
+  EXPECT_EQ(Parse("x\nendheader\ntime\ta\n0\t1\n0\t2\n").num_rows(), 2);
+}
+
 }  // namespace
 }  // namespace motid

@@ -261,5 +261,17 @@ TEST(Trc, EveryTruncationAndByteFlipEndsCleanly) {
   }
 }
 
+TEST(Trc, DuplicateMarkersAndTimeRunningBackwardsAreRejected) {
+  EXPECT_TRUE(testing::ThrowsErrorWith(
+      [&] { Parse(Header("100\t120\t2\t2\tmm\t100\t1\t2", "A\t\t\tA\t\t") + kGoodRows); },
+      {"mem.trc:4:", "A", "twice", "markers 1 and 2"}));
+  EXPECT_TRUE(testing::ThrowsErrorWith(
+      [&] {
+        Parse(Header("100\t120\t2\t2\tmm\t100\t1\t2") +
+              "1\t0.01\t1\t2\t3\t4\t5\t6\n2\t0.00\t1\t2\t3\t4\t5\t6\n");
+      },
+      {"mem.trc:8:", "Time", "runs backwards", "0 after 0.01"}));
+}
+
 }  // namespace
 }  // namespace motid

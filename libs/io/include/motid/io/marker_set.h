@@ -53,6 +53,21 @@ MarkerSet ReadMarkerSet(std::istream& in, std::string_view name);
 /// @throws motid::Error if a name or link is empty, names repeat or a value is not finite.
 std::string MarkerSetToYaml(const MarkerSet& set);
 
+/// One entry of a marker map: the label a file uses and the marker-set name it stands for.
+struct MarkerMapEntry {
+  std::string label;   ///< label in the data file
+  std::string marker;  ///< name in the marker set
+  std::string where;   ///< "file:line: key" of the entry, for messages
+};
+
+/// The marker-set names of data `labels` under `map`: a label listed in the map becomes its
+/// marker, the others keep their name.
+/// @throws motid::Error naming the entries (their `where`) when a label is mapped twice, when two
+/// entries have one target, or when a mapped label lands on the name of another label of the
+/// file that is kept as it is (two columns would then feed one marker).
+std::vector<std::string> MapMarkerLabels(const std::vector<std::string>& labels,
+                                         const std::vector<MarkerMapEntry>& map);
+
 /// Writes MarkerSetToYaml(set) to `path` atomically.
 void WriteMarkerSet(const std::filesystem::path& path, const MarkerSet& set);
 

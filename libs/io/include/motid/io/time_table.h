@@ -12,6 +12,28 @@
 
 namespace motid {
 
+/// Whether the angular columns of a table are in degrees, and how that is known. Converts from
+/// bool (a program that made the angles says which) and tests as true only for degrees.
+struct InDegrees {
+  enum class State { kUnknown, kNo, kYes };
+  State state = State::kUnknown;
+  /// How the state was found, for messages: "walk.mot:5: inDegrees=yes", "walk.mot:8: header
+  /// text 'Angles are in degrees.'", "walk.mot: no inDegrees line ...", "set by the program".
+  std::string reason = "not stated";
+
+  InDegrees() = default;
+  InDegrees(bool degrees)  // NOLINT(google-explicit-constructor): tables are set from bools
+      : state(degrees ? State::kYes : State::kNo), reason("set by the program") {}
+  InDegrees(State s, std::string why) : state(s), reason(std::move(why)) {}
+
+  bool known() const { return state != State::kUnknown; }
+  explicit operator bool() const { return state == State::kYes; }
+  /// Equal states (the reason is not compared).
+  bool operator==(const InDegrees& other) const { return state == other.state; }
+  /// "yes", "no" or "unknown".
+  const char* Text() const;
+};
+
 /// R rows (samples) of C named columns with a time column.
 struct TimeTable {
   std::string name;                 ///< table name (first header line of a .mot), may be empty
@@ -19,9 +41,10 @@ struct TimeTable {
   std::vector<std::string> labels;  ///< C column labels, without the time column
   VectorX time;                     ///< R sample times [s]
   MatrixX values;                   ///< R x C; NaN = missing
-  /// True if the angular columns are in degrees (OpenSim `inDegrees=yes`). Which columns are
-  /// angular is not stored: translations stay in metres either way.
-  bool in_degrees = false;
+  /// Whether the angular columns are in degrees (OpenSim `inDegrees=yes|no`, or the header's
+  /// words; unknown when the file does not say). Which columns are angular is not stored:
+  /// translations stay in metres either way.
+  InDegrees in_degrees;
   /// Other `key=value` header lines in file order (e.g. version, DataRate, DataType).
   std::vector<std::pair<std::string, std::string>> metadata;
 
@@ -38,7 +61,8 @@ struct TimeTable {
 
 /// Converts the columns named in `angular_labels` so that the table holds angles in `unit`, and
 /// sets in_degrees accordingly. Does nothing to the values when already in `unit`.
-/// @throws motid::Error if a label is not a column.
+/// @throws motid::Error if a label is not a column, or if the table's angle unit is unknown
+/// (the message gives in_degrees.reason); set in_degrees first when the caller knows it.
 void ConvertAngles(TimeTable* table, AngleUnit unit,
                    const std::vector<std::string>& angular_labels);
 
