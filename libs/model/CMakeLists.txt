@@ -9,7 +9,7 @@ find_library(MOTID_TINYXML_LIBRARY tinyxml REQUIRED)
 
 motid_add_library(model
   SOURCES src/builders.cc src/joint.cc src/model.cc src/mass_properties.cc src/mesh.cc src/urdf.cc
-          src/urdf_writer.cc
+          src/urdf_paths.cc src/urdf_writer.cc
   PUBLIC_DEPS motid::spatial
   PRIVATE_DEPS urdfdom::urdfdom_model urdfdom_headers::urdfdom_headers
                console_bridge::console_bridge assimp::assimp ${MOTID_TINYXML_LIBRARY})
@@ -23,7 +23,8 @@ if(MOTID_BUILD_TESTS)
 
   # URDF tests compare dynamics through motid::cmtm, which depends on motid::model.
   motid_add_test(model_urdf_test
-    SOURCES tests/urdf_test.cc tests/urdf_error_test.cc tests/urdf_writer_test.cc
+    SOURCES tests/urdf_test.cc tests/urdf_error_test.cc tests/urdf_options_test.cc
+            tests/urdf_writer_test.cc
     DEPS motid::model motid::cmtm motid::test_support)
   target_compile_definitions(model_urdf_test PRIVATE MOTID_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../data")
 

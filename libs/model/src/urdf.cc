@@ -68,9 +68,40 @@ struct DocumentIndex {
   }
 };
 
+// Follows the parent links from every link; a walk that comes back to a link of its own path is a
+// cycle (each link is visited once over all walks).
+void CheckNoCycle(const DocumentIndex& index, const std::map<std::string, std::string>& joint_of,
+                  const std::map<std::string, std::string>& parent_of) {
+  std::map<std::string, int> state;  // 1: on the current path, 2: known to reach a root
+  for (const auto& [start, unused] : parent_of) {
+    std::vector<std::string> path;
+    std::string link = start;
+    while (true) {
+      const int s = state[link];
+      if (s == 2) break;
+      if (s == 1) {
+        // The cycle is the part of the path from `link` on.
+        std::string joints;
+        const auto from = std::find(path.begin(), path.end(), link);
+        for (auto it = from; it != path.end(); ++it)
+          joints += (joints.empty() ? "" : ", ") + Quoted(joint_of.at(*it));
+        throw Error(index.Joint(joint_of.at(link)) + ": the joints " + joints +
+                    " form a cycle; a URDF is a tree");
+      }
+      state[link] = 1;
+      path.push_back(link);
+      const auto up = parent_of.find(link);
+      if (up == parent_of.end()) break;
+      link = up->second;
+    }
+    for (const std::string& l : path) state[l] = 2;
+  }
+}
+
 DocumentIndex IndexDocument(const std::string& xml, const std::string& file) {
   DocumentIndex index;
   index.file = file;
+  internal::CheckUrdfText(xml, file);
   TiXmlDocument doc;
   doc.Parse(xml.c_str(), nullptr, TIXML_ENCODING_UTF8);
   if (doc.Error()) {
@@ -83,16 +114,32 @@ DocumentIndex IndexDocument(const std::string& xml, const std::string& file) {
        e = e->NextSiblingElement("link")) {
     const char* name = e->Attribute("name");
     if (name == nullptr) throw Error(index.At(e->Row()) + "<link> without a name");
-    index.link_line.emplace(name, e->Row());
+    if (const auto [it, added] = index.link_line.emplace(name, e->Row()); !added)
+      throw Error(index.At(e->Row()) + "link " + Quoted(name) + " is defined twice (also on line " +
+                  std::to_string(it->second) + ")");
   }
   static const std::set<std::string> kTypes = {"revolute", "continuous", "prismatic", "fixed",
                                                "floating"};
+  std::map<std::string, std::string> parent_joint, parent_link;  // by child link
   int order = 0;
   for (const TiXmlElement* e = robot->FirstChildElement("joint"); e != nullptr;
        e = e->NextSiblingElement("joint")) {
     const char* name = e->Attribute("name");
     if (name == nullptr) throw Error(index.At(e->Row()) + "<joint> without a name");
-    index.joint_line.emplace(name, e->Row());
+    if (const auto [it, added] = index.joint_line.emplace(name, e->Row()); !added)
+      throw Error(index.At(e->Row()) + "joint " + Quoted(name) +
+                  " is defined twice (also on line " + std::to_string(it->second) + ")");
+    const TiXmlElement* parent = e->FirstChildElement("parent");
+    const TiXmlElement* child = e->FirstChildElement("child");
+    if (parent != nullptr && child != nullptr && parent->Attribute("link") != nullptr &&
+        child->Attribute("link") != nullptr) {
+      const std::string c = child->Attribute("link");
+      if (const auto [it, added] = parent_joint.emplace(c, name); !added)
+        throw Error(index.Joint(name) + ": link " + Quoted(c) + " is already the child of joint " +
+                    Quoted(it->second) + " (line " + std::to_string(index.joint_line[it->second]) +
+                    "); every link of a URDF tree has one parent");
+      parent_link.emplace(c, parent->Attribute("link"));
+    }
     index.joint_order.emplace(name, order++);
     const char* type = e->Attribute("type");
     const std::string where = index.Joint(name);
@@ -104,6 +151,7 @@ DocumentIndex IndexDocument(const std::string& xml, const std::string& file) {
                   " (expected revolute, continuous, prismatic, fixed or floating)");
     }
   }
+  CheckNoCycle(index, parent_joint, parent_link);
   for (const TiXmlElement* e = robot->FirstChildElement(internal::kSphericalElement); e != nullptr;
        e = e->NextSiblingElement(internal::kSphericalElement)) {
     SphericalMarker m;
@@ -209,19 +257,6 @@ void CheckInertia(double mass, const Matrix3& inertia_com, const std::string& wh
   }
 }
 
-std::vector<fs::path> SplitSearchPath(const char* value) {
-  std::vector<fs::path> out;
-  if (value == nullptr) return out;
-  std::string s(value);
-  size_t start = 0;
-  while (start <= s.size()) {
-    const size_t end = std::min(s.find(':', start), s.size());
-    if (end > start) out.emplace_back(s.substr(start, end - start));
-    start = end + 1;
-  }
-  return out;
-}
-
 bool IsFile(const fs::path& p) {
   std::error_code ec;
   return fs::is_regular_file(p, ec);
@@ -259,6 +294,7 @@ class UrdfBuilder {
     }
     out.visuals = std::move(visuals_);
     out.collisions = std::move(collisions_);
+    out.warnings = std::move(warnings_);
     return out;
   }
 
@@ -340,12 +376,35 @@ class UrdfBuilder {
     }
   }
 
-  SpatialInertia InertiaOf(const urdf::Link& link) const {
+  SpatialInertia InertiaOf(const urdf::Link& link) {
     if (!link.inertial) return SpatialInertia();
     const urdf::Inertial& in = *link.inertial;
     Matrix3 I;
     I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
     const std::string where = index_.Link(link.name) + " <inertial>";
+    if (std::isfinite(in.mass) && in.mass > 0.0 && I.isZero(0.0)) {
+      // A point mass: the choice is the caller's (UrdfOptions::zero_inertia).
+      const std::string mass = FormatDouble(in.mass) + " kg";
+      switch (options_.zero_inertia) {
+        case UrdfZeroInertia::kReject:
+          throw Error(where + ": mass " + mass +
+                      " with an all-zero inertia tensor (a point mass); to read it, choose "
+                      "point_mass or accept_zero (UrdfOptions::zero_inertia, docs/urdf.md)");
+        case UrdfZeroInertia::kPointMass:
+          if (!(options_.point_mass_inertia > 0.0) || !std::isfinite(options_.point_mass_inertia))
+            throw Error(index_.file + ": UrdfOptions::point_mass_inertia must be positive, got " +
+                        FormatDouble(options_.point_mass_inertia));
+          I = Matrix3::Identity() * options_.point_mass_inertia;
+          warnings_.push_back(
+              where + ": mass " + mass + " with zero inertia read as a point mass (" +
+              FormatDouble(options_.point_mass_inertia) + " kg m^2 on the diagonal)");
+          break;
+        case UrdfZeroInertia::kAcceptZero:
+          warnings_.push_back(where + ": mass " + mass +
+                              " with zero inertia kept as a point mass (zero inertia)");
+          return SpatialInertia(in.mass, ToTransform(in.origin).p, Matrix3::Zero());
+      }
+    }
     CheckInertia(in.mass, I, where);
     const Transform frame = ToTransform(in.origin);
     return SpatialInertia(in.mass, frame.p, frame.R * I * frame.R.transpose());
@@ -363,7 +422,10 @@ class UrdfBuilder {
     }
     if (options_.read_geometry) {
       for (const urdf::VisualSharedPtr& v : link.visual_array) {
-        LinkGeometry g = ToLinkGeometry(*v->geometry, v->origin, i, v->name, link.name, "visual");
+        std::optional<LinkGeometry> found =
+            ToLinkGeometry(*v->geometry, v->origin, i, v->name, link.name, "visual");
+        if (!found) continue;
+        LinkGeometry& g = *found;
         g.material = v->material_name;
         if (v->material) {
           const urdf::Color& c = v->material->color;
@@ -373,8 +435,9 @@ class UrdfBuilder {
         visuals_.push_back(std::move(g));
       }
       for (const urdf::CollisionSharedPtr& c : link.collision_array) {
-        collisions_.push_back(
-            ToLinkGeometry(*c->geometry, c->origin, i, c->name, link.name, "collision"));
+        std::optional<LinkGeometry> g =
+            ToLinkGeometry(*c->geometry, c->origin, i, c->name, link.name, "collision");
+        if (g) collisions_.push_back(std::move(*g));
       }
     }
     return i;
@@ -447,9 +510,11 @@ class UrdfBuilder {
     for (const urdf::JointSharedPtr& j : SortedChildJoints(*link)) AddSubtree(*j, i);
   }
 
-  LinkGeometry ToLinkGeometry(const urdf::Geometry& geometry, const urdf::Pose& origin, int link,
-                              const std::string& name, const std::string& link_name,
-                              const char* kind) {
+  // The element's geometry, or nullopt for a mesh that is not found and may be skipped.
+  std::optional<LinkGeometry> ToLinkGeometry(const urdf::Geometry& geometry,
+                                             const urdf::Pose& origin, int link,
+                                             const std::string& name, const std::string& link_name,
+                                             const char* kind) {
     LinkGeometry g;
     g.link = link;
     g.name = name;
@@ -472,7 +537,13 @@ class UrdfBuilder {
         mesh.filename = m.filename;
         mesh.scale = ToVector(m.scale);
         const std::string where = index_.Link(link_name) + " " + kind;
-        mesh.path = ResolveMesh(m.filename, where);
+        try {
+          mesh.path = ResolveMesh(m.filename, where);
+        } catch (const MissingMesh& e) {
+          if (options_.missing_meshes == UrdfMissingMesh::kReject) throw Error(e.message);
+          warnings_.push_back(e.message + "; the " + kind + " is skipped");
+          return std::nullopt;
+        }
         if (options_.load_meshes) mesh.mesh = Load(mesh.path, mesh.scale, where);
         g.geometry = std::move(mesh);
         break;
@@ -481,7 +552,12 @@ class UrdfBuilder {
     return g;
   }
 
-  std::string ResolveMesh(const std::string& filename, const std::string& where) const {
+  // Thrown by ResolveMesh for a file that is not there (as opposed to a malformed URI).
+  struct MissingMesh {
+    std::string message;
+  };
+
+  std::string ResolveMesh(const std::string& filename, const std::string& where) {
     constexpr std::string_view kPackage = "package://", kFile = "file://";
     if (filename.rfind(kPackage, 0) == 0) {
       const std::string rest = filename.substr(kPackage.size());
@@ -489,24 +565,28 @@ class UrdfBuilder {
       if (slash == std::string::npos || slash == 0)
         throw Error(where + ": malformed mesh URI " + Quoted(filename));
       const std::string package = rest.substr(0, slash), relative = rest.substr(slash + 1);
-      std::vector<fs::path> dirs(options_.package_paths.begin(), options_.package_paths.end());
-      if (options_.use_ros_package_path) {
-        for (const fs::path& d : SplitSearchPath(std::getenv("ROS_PACKAGE_PATH")))
-          dirs.push_back(d);
-      }
+      const std::vector<std::string> dirs = internal::PackageSearchPath(options_);
+      auto folder = package_folders_.find(package);
+      if (folder == package_folders_.end())
+        folder =
+            package_folders_.emplace(package, internal::FindPackageFolder(package, dirs)).first;
       std::string searched;
-      for (const fs::path& dir : dirs) {
-        if (IsFile(dir / package / relative)) return Absolute(dir / package / relative);
-        if (dir.filename() == package && IsFile(dir / relative)) return Absolute(dir / relative);
-        searched += (searched.empty() ? "" : ", ") + dir.string();
-      }
-      throw Error(where + ": mesh file " + Quoted(filename) +
-                  " not found (package paths: " + (searched.empty() ? "none" : searched) + ")");
+      for (const std::string& d : dirs) searched += (searched.empty() ? "" : ", ") + d;
+      if (!folder->second)
+        throw MissingMesh{where + ": mesh file " + Quoted(filename) + ": package " +
+                          Quoted(package) +
+                          " not found (package paths: " + (searched.empty() ? "none" : searched) +
+                          "; set MOTID_PACKAGE_PATH or ROS_PACKAGE_PATH)"};
+      const fs::path p = fs::path(*folder->second) / relative;
+      if (!IsFile(p))
+        throw MissingMesh{where + ": mesh file " + Quoted(filename) + " not found (package " +
+                          Quoted(package) + " is " + *folder->second + ")"};
+      return Absolute(p);
     }
     fs::path p = filename.rfind(kFile, 0) == 0 ? fs::path(filename.substr(kFile.size()))
                                                : fs::path(filename);
     if (p.is_relative()) p = base_directory_ / p;
-    if (!IsFile(p)) throw Error(where + ": mesh file " + Quoted(p.string()) + " not found");
+    if (!IsFile(p)) throw MissingMesh{where + ": mesh file " + Quoted(p.string()) + " not found"};
     return Absolute(p);
   }
 
@@ -540,6 +620,8 @@ class UrdfBuilder {
   std::map<std::tuple<std::string, double, double, double>, std::shared_ptr<const TriangleMesh>>
       mesh_cache_;
   std::vector<LinkGeometry> visuals_, collisions_;
+  std::vector<std::string> warnings_;
+  std::map<std::string, std::optional<std::string>> package_folders_;  // found, or not
 };
 
 UrdfModel ParseDocument(const std::string& xml, const std::string& file, const UrdfOptions& options,
@@ -547,15 +629,6 @@ UrdfModel ParseDocument(const std::string& xml, const std::string& file, const U
   const DocumentIndex index = IndexDocument(xml, file);
   const urdf::ModelInterfaceSharedPtr urdf = ParseWithUrdfdom(xml, file);
   return UrdfBuilder(*urdf, index, options, base_directory).Build();
-}
-
-std::string ReadFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot open file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  if (in.bad()) throw Error(path + ": read error");
-  return s.str();
 }
 
 }  // namespace
@@ -568,7 +641,7 @@ UrdfModel ParseUrdfModel(const std::string& xml, const std::string& display_name
 UrdfModel ReadUrdfModel(const std::string& path, const UrdfOptions& options) {
   const fs::path base = options.base_directory.empty() ? fs::path(path).parent_path()
                                                        : fs::path(options.base_directory);
-  return ParseDocument(ReadFile(path), path, options, base);
+  return ParseDocument(internal::ReadUrdfText(path), path, options, base);
 }
 
 Model ParseUrdf(const std::string& xml, const std::string& display_name,

@@ -3,7 +3,11 @@
 
 #include <charconv>
 #include <limits>
+#include <optional>
 #include <string>
+#include <vector>
+
+#include "motid/model/urdf.h"
 
 namespace motid::internal {
 
@@ -19,5 +23,22 @@ inline std::string FormatDouble(double x) {
   const std::to_chars_result r = std::to_chars(buffer, buffer + sizeof(buffer), x);
   return std::string(buffer, r.ptr);
 }
+
+/// The folders searched for package:// URIs: options.package_paths, then (unless
+/// use_ros_package_path is false) MOTID_PACKAGE_PATH, ROS_PACKAGE_PATH and AMENT_PREFIX_PATH.
+std::vector<std::string> PackageSearchPath(const UrdfOptions& options);
+
+/// The folder of ROS package `package`: for each search folder `dir` in order, `dir/package`,
+/// `dir` itself when so named, `dir/share/package`; then a depth-first crawl below each folder
+/// for a package (package.xml) of that name. nullopt if none.
+std::optional<std::string> FindPackageFolder(const std::string& package,
+                                             const std::vector<std::string>& dirs);
+
+/// The text of the URDF file at `path`; motid::Error for a folder, an unreadable, empty or
+/// binary file.
+std::string ReadUrdfText(const std::string& path);
+
+/// Throws motid::Error naming `display_name` if `text` is empty (blank) or holds a NUL byte.
+void CheckUrdfText(const std::string& text, const std::string& display_name);
 
 }  // namespace motid::internal

@@ -34,8 +34,10 @@
 //  - Geometry: <visual> and <collision> elements (box, cylinder, sphere, mesh) are kept per link
 //    in UrdfModel. Mesh filenames may be absolute, relative to the URDF file's folder (see
 //    UrdfOptions::base_directory), file:// URIs, or package://pkg/path URIs, searched for in
-//    UrdfOptions::package_paths and then ROS_PACKAGE_PATH. A mesh file that does not exist
-//    throws. Materials are kept as a name and an rgba colour; textures are ignored.
+//    UrdfOptions::package_paths, then MOTID_PACKAGE_PATH, ROS_PACKAGE_PATH and AMENT_PREFIX_PATH
+//    (see docs/urdf.md). A mesh file that does not exist throws, or is skipped with a warning
+//    (UrdfOptions::missing_meshes). Materials are kept as a name and an rgba colour; textures
+//    are ignored.
 // Errors throw motid::Error with the file (display name), the line where known and the link or
 // joint at fault.
 #pragma once
@@ -55,6 +57,22 @@
 
 namespace motid {
 
+/// What the reader does with a link that has mass but an all-zero inertia tensor (a point mass,
+/// as some identification tools write).
+enum class UrdfZeroInertia {
+  kReject,      ///< an error naming the link (the default)
+  kPointMass,   ///< UrdfOptions::point_mass_inertia on the diagonal, so the tensor stays positive
+                ///< definite (for algorithms that need every link inertia invertible)
+  kAcceptZero,  ///< kept exactly zero: a point mass at the centre of mass
+};
+
+/// What the reader does with a mesh file it cannot find.
+enum class UrdfMissingMesh {
+  kReject,           ///< an error naming the link, the file and the folders searched
+  kSkipWithWarning,  ///< the <visual>/<collision> element is dropped and UrdfModel::warnings
+                     ///< says so (the kinematics and inertias do not depend on meshes)
+};
+
 struct UrdfOptions {
   /// Give the root link a FreeJoint to the world instead of a FixedJoint (a floating base on
   /// request for a fixed-root URDF).
@@ -62,12 +80,19 @@ struct UrdfOptions {
   /// Name of the joint between the URDF root link and the world; when a URDF joint already has
   /// this name, "_1", "_2", ... is appended. Unused for a URDF rooted at "world".
   std::string root_joint_name = "root_joint";
-  /// Folders searched, in order, for package://pkg/path: `dir/pkg/path`, and `dir/path` when the
-  /// folder itself is named `pkg`.
+  /// Folders searched first, in order, for package://pkg/path (docs/urdf.md): `dir/pkg/path`,
+  /// `dir/path` when the folder itself is named `pkg`, `dir/share/pkg/path`, and below `dir` a
+  /// package folder of that name (holding package.xml, as ROS finds packages).
   std::vector<std::string> package_paths;
-  /// Also search the folders of the environment variable ROS_PACKAGE_PATH (':'-separated), after
-  /// package_paths, the same way.
+  /// Also search, after package_paths and in this order, the ':'-separated folders of the
+  /// environment variables MOTID_PACKAGE_PATH, ROS_PACKAGE_PATH and AMENT_PREFIX_PATH.
   bool use_ros_package_path = true;
+  /// A mesh file that cannot be found: error, or skip the element with a warning.
+  UrdfMissingMesh missing_meshes = UrdfMissingMesh::kReject;
+  /// A link with mass > 0 and an all-zero inertia tensor.
+  UrdfZeroInertia zero_inertia = UrdfZeroInertia::kReject;
+  /// [kg m^2] diagonal given to such a tensor with UrdfZeroInertia::kPointMass; > 0.
+  double point_mass_inertia = 1e-9;
   /// Folder that relative mesh filenames refer to. Empty: the URDF file's folder for ReadUrdf*,
   /// the current directory for ParseUrdf*.
   std::string base_directory;
@@ -116,9 +141,19 @@ struct UrdfModel {
   Model model;
   std::vector<LinkGeometry> visuals;
   std::vector<LinkGeometry> collisions;
+  /// What the reader changed on request, one line each naming the file, line and link: meshes
+  /// skipped (UrdfMissingMesh::kSkipWithWarning), zero inertias read as point masses. Callers
+  /// show them to the user (stderr).
+  std::vector<std::string> warnings;
 };
 
-/// Reads the URDF file at `path` (conventions above). Throws motid::Error naming the file.
+/// True if `path` names a URDF file: the extension .urdf in any case (model.URDF), or .xml in any
+/// case for a file whose root element is <robot>. Reads at most the start of an .xml file; false
+/// when it cannot be read.
+bool IsUrdfPath(const std::string& path);
+
+/// Reads the URDF file at `path` (conventions above). Throws motid::Error naming the file, also
+/// for a folder, an empty file or one that is not text.
 Model ReadUrdf(const std::string& path, const UrdfOptions& options = {});
 
 /// Reads a URDF document held in `xml`; `display_name` stands for the file in error messages.
