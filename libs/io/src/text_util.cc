@@ -112,6 +112,31 @@ std::string FormatShortest(double x) {
   return std::string(buf, ptr);
 }
 
+std::string FormatShortestScaled(double x, double scale, double back) {
+  if (std::isnan(x)) return "NaN";
+  const double y = x * scale;
+  if (!std::isfinite(y)) return FormatShortest(y);
+  for (int digits = 1; digits <= 15; ++digits) {
+    std::string s = FormatSignificant(y, digits);
+    const std::optional<double> v = ParseDouble(s);
+    if (v && *v * back == x) return s;
+  }
+  // A change of units: the text of the value in the new units rarely reads back to the very same
+  // double; its neighbours are as close as the conversion itself can be.
+  const double below = std::nextafter(x, -INFINITY), above = std::nextafter(x, INFINITY);
+  for (int digits = 1; digits <= 15; ++digits) {
+    std::string s = FormatSignificant(y, digits);
+    const std::optional<double> v = ParseDouble(s);
+    if (v && (*v * back == below || *v * back == above)) return s;
+  }
+  for (int digits = 16; digits <= 17; ++digits) {
+    std::string s = FormatSignificant(y, digits);
+    const std::optional<double> v = ParseDouble(s);
+    if (v && *v * back == x) return s;
+  }
+  return FormatShortest(y);
+}
+
 std::string FormatSignificant(double x, int significant) {
   if (std::isnan(x)) return "NaN";
   char buf[64];

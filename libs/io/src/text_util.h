@@ -54,6 +54,13 @@ std::optional<long long> ParseInteger(std::string_view s);
 
 /// Shortest text that reads back to the same double; "NaN" for NaN.
 std::string FormatShortest(double x);
+/// The shortest text t of `x * scale` such that ParseDouble(t) * back == x: the value in other
+/// units that a reader multiplying by `back` turns into exactly `x` again. Where that takes more
+/// than 15 digits (after a change of units), the shortest t of at most 15 digits that reads back
+/// to a neighbour of x (1 ulp, the size of the conversion's own rounding); FormatShortest of
+/// x * scale when there is neither. "NaN" for NaN.
+std::string FormatShortestScaled(double x, double scale, double back);
+
 /// printf("%.*g") with `significant` digits; "NaN" for NaN.
 std::string FormatSignificant(double x, int significant);
 

@@ -232,8 +232,8 @@ void WriteTrc(std::ostream& out, const MarkerTrajectories& markers, std::string_
   for (const std::string& l : markers.labels)
     if (l.empty() || l.find_first_of("\t\r\n") != std::string::npos || internal::IsBlank(l))
       throw Error("WriteTrc: marker label '" + l + "' is empty or holds a tab or line break");
-  if (options.significant_digits < 1 || options.significant_digits > 17)
-    throw Error("WriteTrc: significant_digits must be in [1, 17]");
+  if (options.significant_digits < 0 || options.significant_digits > 17)
+    throw Error("WriteTrc: significant_digits must be in [0, 17]");
   if ((markers.positions.array().isInf()).any())
     throw Error("WriteTrc: positions hold an infinite value (use NaN for missing samples)");
   const int f = markers.num_frames();
@@ -265,8 +265,10 @@ void WriteTrc(std::ostream& out, const MarkerTrajectories& markers, std::string_
         if (missing) {
           if (!options.missing_as_empty) out << "NaN";
         } else {
-          out << internal::FormatSignificant(markers.positions(i, 3 * j + k) * scale,
-                                             options.significant_digits);
+          const double x = markers.positions(i, 3 * j + k);
+          out << (options.significant_digits == 0
+                      ? internal::FormatShortestScaled(x, scale, MetresPer(options.units))
+                      : internal::FormatSignificant(x * scale, options.significant_digits));
         }
       }
     }

@@ -273,5 +273,37 @@ TEST(Trc, DuplicateMarkersAndTimeRunningBackwardsAreRejected) {
       {"mem.trc:8:", "Time", "runs backwards", "0 after 0.01"}));
 }
 
+TEST(Trc, WritesTheShortestTextThatReadsBackToTheSameMetres) {
+  const std::string rows =
+      "1\t0.00\t639.60638\t-1.1\t1064.9201\t4\t5\t6\n"
+      "2\t0.01\t0.3\t0.7\t1e-3\tNaN\tnan\tNaN\n";
+  const MarkerTrajectories m = Parse(Header("100\t120\t2\t2\tmm\t100\t1\t2") + rows);
+  for (LengthUnit unit : {LengthUnit::kMillimetre, LengthUnit::kCentimetre, LengthUnit::kMetre}) {
+    SCOPED_TRACE(ToString(unit));
+    std::ostringstream out;
+    WriteTrc(out, m, "back.trc", {.units = unit});
+    const std::string text = out.str();
+    std::istringstream in(text);
+    const MarkerTrajectories r = ReadTrc(in, "back.trc");
+    // Exact in the file's own units; within 1 ulp after a change of units.
+    for (int i = 0; i < m.num_frames(); ++i)
+      for (int c = 0; c < 6; ++c) {
+        const double a = m.positions(i, c), b = r.positions(i, c);
+        if (std::isnan(a)) {
+          EXPECT_TRUE(std::isnan(b));
+        } else if (unit == LengthUnit::kMillimetre) {
+          EXPECT_EQ(a, b) << i << " " << c;
+        } else {
+          EXPECT_TRUE(b == a || b == std::nextafter(a, 1e9) || b == std::nextafter(a, -1e9))
+              << i << " " << c;
+        }
+      }
+    // No conversion noise: the decimal the file had, moved by the unit's power of ten.
+    const char* expected = unit == LengthUnit::kMillimetre   ? "\t639.60638\t-1.1\t1064.9201\t"
+                           : unit == LengthUnit::kCentimetre ? "\t63.960638\t-0.11\t106.49201\t"
+                                                             : "\t0.63960638\t-0.0011\t1.0649201\t";
+    EXPECT_NE(text.find(expected), std::string::npos) << text;
+  }
+}
 }  // namespace
 }  // namespace motid

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iterator>
 #include <sstream>
+#include <string_view>
 #include <system_error>
 
 #include "motid/model/error.h"
@@ -79,6 +80,30 @@ std::optional<fs::path> CrawlForPackage(const fs::path& dir, const std::string& 
   return std::nullopt;
 }
 
+// Offset of the first byte that does not belong to a well-formed UTF-8 sequence, or nullopt.
+std::optional<std::size_t> FirstInvalidUtf8(std::string_view s) {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    std::size_t n = 0;
+    if (c < 0x80)
+      n = 0;
+    else if (c >= 0xc2 && c <= 0xdf)
+      n = 1;
+    else if (c >= 0xe0 && c <= 0xef)
+      n = 2;
+    else if (c >= 0xf0 && c <= 0xf4)
+      n = 3;
+    else
+      return i;
+    if (n > 0 && i + n >= s.size()) return i;  // truncated at the end
+    for (std::size_t k = 1; k <= n; ++k)
+      if ((static_cast<unsigned char>(s[i + k]) & 0xc0) != 0x80) return i;
+    i += n + 1;
+  }
+  return std::nullopt;
+}
+
 std::string Lower(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return s;
@@ -132,6 +157,11 @@ void CheckUrdfText(const std::string& text, const std::string& display_name) {
   if (nul != std::string::npos)
     throw Error(display_name + ": not a text file (byte " + std::to_string(nul) +
                 " is 0x00); a URDF file is XML text");
+  // The XML parsers read UTF-8 sequences by their lead byte: a broken sequence (Latin-1 text,
+  // a truncated file) would be read past.
+  if (const std::optional<std::size_t> bad = FirstInvalidUtf8(text))
+    throw Error(display_name + ": not UTF-8 text (byte " + std::to_string(*bad) +
+                "); a URDF file is XML text in UTF-8");
 }
 
 }  // namespace internal

@@ -248,6 +248,15 @@ TEST(UrdfOptions, FoldersEmptyAndBinaryFilesAreNamedAsSuch) {
   ExpectHas(ReadErrorOf((tmp.path / "mesh.urdf").string()),
             {"mesh.urdf", "not a text file", "byte 5"});
   ExpectHas(ErrorOf(""), {"bad.urdf", "document is empty"});
+  // A UTF-8 sequence cut off at the end made TinyXML read past the buffer (found by fuzzing).
+  ExpectHas(ErrorOf("<robot name=\"r\"><link name=\"a\"/><child link=\"\xe7<l\xe7"),
+            {"bad.urdf", "not UTF-8 text", "byte 45"});
+  ExpectHas(ErrorOf("<robot name=\"caf\xe9\"><link name=\"a\"/></robot>"),
+            {"not UTF-8 text (byte 16)"});
+  EXPECT_EQ(ParseUrdf("<robot name=\"caf\xc3\xa9\"><link name=\"\xe2\x82\xac\"/></robot>", "u.urdf")
+                .link(0)
+                .name,
+            "\xe2\x82\xac");
   EXPECT_EQ(ErrorOf("").find(":0:0"), std::string::npos);
 }
 

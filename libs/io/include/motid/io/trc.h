@@ -49,8 +49,13 @@ MarkerTrajectories ReadTrc(std::istream& in, std::string_view name, TrcHeader* h
 /// Choices for WriteTrc().
 struct TrcWriteOptions {
   LengthUnit units = LengthUnit::kMillimetre;  ///< units of the written coordinates
-  int significant_digits = 12;                 ///< of coordinates (in `units`)
-  bool missing_as_empty = false;               ///< write missing samples as empty cells, not NaN
+  /// Digits of coordinates (in `units`), 1 - 17; 0 (default): the shortest text that ReadTrc
+  /// converts back to the same metres, so a file read and written again in its own units keeps
+  /// its text. After a change of units, where that would take 16 or 17 digits, the shortest
+  /// text that reads back within 1 ulp (the conversion's own rounding): 639.60638 mm becomes
+  /// 63.960638 cm, not 63.96063799999999.
+  int significant_digits = 0;
+  bool missing_as_empty = false;  ///< write missing samples as empty cells, not NaN
   std::optional<double> camera_rate = std::nullopt;     ///< [Hz]; default: markers.rate
   std::optional<double> orig_data_rate = std::nullopt;  ///< [Hz]; default: markers.rate
   std::optional<long long> orig_data_start_frame =
