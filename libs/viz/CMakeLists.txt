@@ -3,7 +3,7 @@
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 
 motid_add_library(viz
-  SOURCES src/atomic_write.cc src/camera.cc src/canvas.cc src/color.cc src/image.cc src/plot.cc
+  SOURCES src/annotations.cc src/atomic_write.cc src/camera.cc src/canvas.cc src/color.cc src/image.cc src/plot.cc
           src/render.cc src/ticks.cc src/video.cc
   PUBLIC_DEPS motid::cmtm
   PRIVATE_DEPS opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)

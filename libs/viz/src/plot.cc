@@ -429,6 +429,12 @@ std::string PlotContext(const PlotOptions& o) {
 
 }  // namespace
 
+std::string AxisLabel(std::string_view quantity, std::string_view unit) {
+  std::string s(quantity);
+  if (!unit.empty()) s += " [" + std::string(unit) + "]";
+  return s;
+}
+
 bool PlotOptions::IsValid(std::string* why) const {
   auto fail = [why](const std::string& reason) {
     if (why) *why = reason;
@@ -441,6 +447,11 @@ bool PlotOptions::IsValid(std::string* why) const {
   if (width > 16384 || height > 16384)
     return fail("the size " + std::to_string(width) + " x " + std::to_string(height) +
                 " px exceeds 16384 px");
+  // Every axis says what it shows and in which unit.
+  auto blank = [](const std::string& s) { return s.find_first_not_of(" \t") == std::string::npos; };
+  if (blank(x_label) || blank(y_label))
+    return fail(std::string("the ") + (blank(x_label) ? "x" : "y") +
+                " axis has no label: give its quantity and unit, e.g. AxisLabel(\"time\", \"s\")");
   auto check_range = [&](const std::optional<AxisRange>& r, bool log, const char* name) {
     if (!r) return true;
     if (!std::isfinite(r->min) || !std::isfinite(r->max) || !(r->min < r->max))

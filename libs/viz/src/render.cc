@@ -5,6 +5,7 @@
 #include <optional>
 #include <sstream>
 
+#include "annotations.h"
 #include "canvas.h"
 #include "motid/cmtm/kinematics.h"
 #include "motid/model/error.h"
@@ -271,6 +272,18 @@ std::pair<double, double> FadeRange(const View& view, const BoundingBox& box) {
   return {centre - r, centre + r};
 }
 
+// Length of the drawn world axes: a round fifth of the scene's size.
+double AxisLength(const BoundingBox& box) {
+  const double size = box.empty() ? 1.0 : std::max((box.max - box.min).norm(), 0.1);
+  return internal::NiceStep(0.2 * size, 1);
+}
+
+bool HasFinite(const std::vector<Vector3>& points) {
+  for (const Vector3& p : points)
+    if (p.allFinite()) return true;
+  return false;
+}
+
 }  // namespace
 
 bool RenderOptions::IsValid(std::string* why) const {
@@ -333,6 +346,12 @@ void RenderModel(const Model& model, const Data& data,
   AddPointSets(options, &points);
   points.Draw(&canvas);
   DrawText(options.text, &canvas);
+  internal::DrawTitle(options.title, &canvas);
+  if (options.draw_axes) internal::DrawWorldAxes(view, Vector3::Zero(), AxisLength(box), &canvas);
+  if (options.draw_scale) internal::DrawScaleBar(view, &canvas);
+  if (options.draw_legend)
+    internal::DrawMarkerLegend(options, HasFinite(model_markers_world),
+                               HasFinite(measured_markers_world), &canvas);
   *out = canvas.ToImage();
 }
 
@@ -352,6 +371,11 @@ void RenderMotionSnapshots(const Model& model, const std::vector<VectorX>& q_sna
   if (!(options.path_width > 0.0) || !(options.target_size > 0.0) ||
       !std::isfinite(options.path_width) || !std::isfinite(options.target_size))
     throw Error("RenderMotionSnapshots: path_width and target_size must be positive and finite");
+  if (!options.times.empty() && options.times.size() != q_snapshots.size())
+    throw Error("RenderMotionSnapshots: " + std::to_string(options.times.size()) + " times for " +
+                std::to_string(q_snapshots.size()) + " snapshots");
+  for (double t : options.times)
+    if (!std::isfinite(t)) throw Error("RenderMotionSnapshots: a snapshot time is not finite");
 
   const View view(camera);
   BoundingBox box = LinkOriginsBox(model, q_snapshots);  // checks the sizes of q
@@ -363,8 +387,13 @@ void RenderMotionSnapshots(const Model& model, const std::vector<VectorX>& q_sna
   DrawGround(view, box, o, &canvas);
   Data data(model);
   const std::size_t n = q_snapshots.size();
+  std::vector<Vector3> label_points;  // the highest link origin of each snapshot
   for (std::size_t k = 0; k < n; ++k) {
     ComputeForwardKinematics(model, q_snapshots[k], &data);
+    Vector3 top = data.pose[0].p;
+    for (int i = 1; i < model.num_links(); ++i)
+      if (data.pose[i].p.z() > top.z()) top = data.pose[i].p;
+    label_points.push_back(top);
     const double t = n > 1 ? static_cast<double>(k) / static_cast<double>(n - 1) : 1.0;
     Layer layer(view, o, options.first_intensity + (1.0 - options.first_intensity) * t, fade_near,
                 fade_far);
@@ -381,6 +410,12 @@ void RenderMotionSnapshots(const Model& model, const std::vector<VectorX>& q_sna
   AddPointSets(o, &points);
   points.Draw(&canvas);
   DrawText(o.text, &canvas);
+  if (options.draw_axes) internal::DrawWorldAxes(view, Vector3::Zero(), AxisLength(box), &canvas);
+  if (options.draw_scale) internal::DrawScaleBar(view, &canvas);
+  for (std::size_t k = 0; k < options.times.size(); ++k)
+    internal::DrawPointLabel(view, label_points[k], internal::TimeLabel(options.times[k]),
+                             {60, 60, 60}, &canvas);
+  internal::DrawTitle(o.title, &canvas);
   *out = canvas.ToImage();
 }
 

@@ -23,6 +23,8 @@ class View {
     return Eigen::Vector2d(cx_ + focal_ * pc.x() / pc.z(), cy_ - focal_ * pc.y() / pc.z());
   }
   double near() const { return near_; }
+  /// Focal length [px]: a length L [m] at depth d [m] across the view spans focal() * L / d px.
+  double focal() const { return focal_; }
   /// Depth of the camera target [m].
   double target_depth() const { return target_depth_; }
 

@@ -12,6 +12,14 @@
 namespace motid {
 namespace {
 
+// Options with both axes labelled, as every plot needs.
+PlotOptions Labelled() {
+  PlotOptions o;
+  o.x_label = AxisLabel("time", "s");
+  o.y_label = AxisLabel("angle", "rad");
+  return o;
+}
+
 using viz_testing::CountPixels;
 using viz_testing::Near;
 using viz_testing::ReadBack;
@@ -42,7 +50,7 @@ std::vector<int> RowsWithColour(const Image& image, int x, Color c) {
 
 TEST(Plot, WritesAPngOfTheRequestedSize) {
   const auto path = ScratchFolder() / "plot.png";
-  PlotOptions o;
+  PlotOptions o = Labelled();
   o.title = "Joint torques";
   o.x_label = "time [s]";
   o.y_label = "torque [Nm]";
@@ -56,7 +64,7 @@ TEST(Plot, WritesAPngOfTheRequestedSize) {
 }
 
 TEST(Plot, HorizontalLineAtZeroLandsOnTheExpectedRow) {
-  PlotOptions o;
+  PlotOptions o = Labelled();
   o.y_range = AxisRange{-1.0, 1.0};
   o.legend = LegendPosition::kNone;
   PlotLayout layout;
@@ -80,7 +88,7 @@ TEST(Plot, HorizontalLineAtZeroLandsOnTheExpectedRow) {
 }
 
 TEST(Plot, LegendIsDrawnAndHoldsTheSeriesColour) {
-  PlotOptions o;
+  PlotOptions o = Labelled();
   o.y_range = AxisRange{-1.0, 1.0};
   PlotLayout layout;
   const Image image = RenderPlot({Constant(-0.8, kBlue, "measured torque")}, o, &layout);
@@ -100,7 +108,7 @@ TEST(Plot, NanValuesBreakTheLine) {
   PlotSeries s = Constant(0.5, kBlue);
   for (std::size_t k = 0; k < s.x.size(); ++k)
     if (s.x[k] > 4.5 && s.x[k] < 5.5) s.y[k] = kNaN;
-  PlotOptions o;
+  PlotOptions o = Labelled();
   o.y_range = AxisRange{0.0, 1.0};
   PlotLayout layout;
   const Image image = RenderPlot({s}, o, &layout);
@@ -111,7 +119,7 @@ TEST(Plot, NanValuesBreakTheLine) {
 }
 
 TEST(Plot, ReferenceLinesAreDrawnAtTheirValue) {
-  PlotOptions o;
+  PlotOptions o = Labelled();
   o.y_range = AxisRange{-2.0, 2.0};
   o.reference_lines = {{1.5, "limit", kRed, false}, {-1.5, "", kRed, true}};
   PlotLayout layout;
@@ -126,7 +134,7 @@ TEST(Plot, DataFarOutsideAFixedRangeIsClippedToTheFrame) {
   s.x = {0.0, 1.0, 2.0, 3.0};
   s.y = {0.0, 1e12, -1e12, 0.0};
   s.color = kBlue;
-  PlotOptions o;
+  PlotOptions o = Labelled();
   o.y_range = AxisRange{-1.0, 1.0};
   o.legend = LegendPosition::kNone;
   PlotLayout layout;
@@ -142,7 +150,7 @@ TEST(Plot, DataFarOutsideAFixedRangeIsClippedToTheFrame) {
 }
 
 TEST(Plot, AutomaticRangeContainsDataAndReferenceLines) {
-  PlotOptions o;
+  PlotOptions o = Labelled();
   o.reference_lines = {{5.0, "upper", kRed, true}};
   PlotLayout layout;
   PlotSeries s = Constant(0.0, kBlue);
@@ -162,7 +170,7 @@ TEST(Plot, LogAxesAcceptPositiveData) {
     s.y.push_back(std::pow(10.0, -0.2 * k));
   }
   s.y[7] = kNaN;  // a gap is fine
-  PlotOptions o;
+  PlotOptions o = Labelled();
   o.log_x = true;
   o.log_y = true;
   PlotLayout layout;
@@ -182,7 +190,7 @@ TEST(Plot, LogAxesRejectNonPositiveValuesNamingTheSeries) {
   s.label = "residual";
   s.x = {1, 2, 3, 4};
   s.y = {1.0, 0.1, 0.01, 0.0};
-  PlotOptions o;
+  PlotOptions o = Labelled();
   o.log_y = true;
   try {
     RenderPlot({s}, o);
@@ -211,20 +219,36 @@ TEST(Plot, InvalidInputThrowsNamingThePath) {
   s.x = {0, 1, 2};
   s.y = {0, 1};
   try {
-    WritePlot(path, {s}, PlotOptions{});
+    WritePlot(path, {s}, Labelled());
     FAIL() << "no error";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("3 x values but 2 y values"), std::string::npos);
   }
-  PlotOptions small;
+  PlotOptions small = Labelled();
   small.width = 50;
   EXPECT_THROW(RenderPlot({}, small), Error);
-  PlotOptions reversed;
+  PlotOptions reversed = Labelled();
   reversed.y_range = AxisRange{1.0, -1.0};
   EXPECT_THROW(RenderPlot({}, reversed), Error);
-  EXPECT_THROW(WritePlot((ScratchFolder() / "missing" / "a.png").string(), {}, PlotOptions{}),
-               Error);
+  EXPECT_THROW(WritePlot((ScratchFolder() / "missing" / "a.png").string(), {}, Labelled()), Error);
+}
+
+TEST(Plot, EveryAxisNeedsItsQuantityAndUnit) {
+  EXPECT_EQ(AxisLabel("joint torque", "N m"), "joint torque [N m]");
+  EXPECT_EQ(AxisLabel("condition number", ""), "condition number");
+  const PlotSeries s = Constant(1.0, SeriesColor(0), "a");
+  std::string why;
+  EXPECT_FALSE(PlotOptions{}.IsValid(&why));
+  EXPECT_NE(why.find("x axis has no label"), std::string::npos) << why;
+  PlotOptions o = Labelled();
+  o.y_label = "  ";
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_NE(why.find("y axis has no label"), std::string::npos) << why;
+  EXPECT_THROW(RenderPlot({s}, o), Error);
+  std::vector<PlotPanel> panels(1);
+  panels[0].series = {s};
+  EXPECT_THROW(RenderPlotGrid(panels, 1), Error);
 }
 
 TEST(Plot, EmptyAndAllNanPlotsStillDrawAxes) {
@@ -232,7 +256,7 @@ TEST(Plot, EmptyAndAllNanPlotsStillDrawAxes) {
   s.x = {kNaN, kNaN};
   s.y = {1.0, kNaN};
   PlotLayout layout;
-  const Image image = RenderPlot({s}, PlotOptions{}, &layout);
+  const Image image = RenderPlot({s}, Labelled(), &layout);
   EXPECT_EQ(image.width, 900);
   EXPECT_DOUBLE_EQ(layout.x_range.min, 0.0);
   EXPECT_DOUBLE_EQ(layout.x_range.max, 1.0);
@@ -242,6 +266,7 @@ TEST(Plot, GridPlacesOnePanelPerCellUnderTheTitle) {
   std::vector<PlotPanel> panels(5);
   for (int j = 0; j < 5; ++j) {
     panels[j].series = {Constant(0.1 * j, SeriesColor(j), "joint " + std::to_string(j + 1))};
+    panels[j].options = Labelled();
     panels[j].options.title = "joint " + std::to_string(j + 1);
     panels[j].options.width = 400;
     panels[j].options.height = 300;

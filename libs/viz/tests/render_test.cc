@@ -150,4 +150,77 @@ TEST(Render, SnapshotsShowFadedPosturesPathAndTargets) {
 }
 
 }  // namespace
+
+// Pixels of `image` in [x0, x1) x [y0, y1) that are not white.
+int Inked(const Image& image, int x0, int y0, int x1, int y1) {
+  return (x1 - x0) * (y1 - y0) - CountPixels(image, x0, y0, x1, y1, kColorWhite, 0);
+}
+
+TEST(Render, StillsWithMarkersHaveALegendOfTheSymbols) {
+  const Model arm = MakeSpherical5Arm();
+  Data data(arm);
+  ComputeForwardKinematics(arm, VectorX::Zero(arm.nq()), &data);
+  const Camera camera = SideCamera();
+  const std::vector<Vector3> model_markers = {{0.0, 0.3, 0.4}};
+  const std::vector<Vector3> measured = {{0.0, 0.35, 0.45}};
+  RenderOptions o = Plain();
+  Image with, without, none;
+  RenderModel(arm, data, model_markers, measured, camera, o, &with);
+  RenderModel(arm, data, camera, o, &none);  // no markers: no legend
+  o.draw_legend = false;
+  RenderModel(arm, data, model_markers, measured, camera, o, &without);
+  // The legend sits at the bottom left, below the arm's base.
+  const int x1 = 200, y0 = 330;
+  EXPECT_EQ(Inked(without, 0, y0, x1, 400), 0);
+  EXPECT_EQ(Inked(none, 0, y0, x1, 400), 0);
+  EXPECT_GT(CountPixels(with, 0, y0, x1, 400, o.model_marker_color, 40), 10);
+  EXPECT_GT(CountPixels(with, 0, y0, x1, 400, o.measured_marker_color, 60), 5);
+  EXPECT_GT(Inked(with, 0, y0, x1, 400), 300);  // frame and the two words
+}
+
+TEST(Render, SnapshotsHaveAxesScaleTitleAndTimeLabels) {
+  const Model arm = MakeSpherical5Arm();
+  std::vector<VectorX> q;
+  for (int k = 0; k <= 4; ++k) {
+    VectorX qk = VectorX::Zero(arm.nq());
+    for (int j = 0; j < 5; ++j) qk(3 * j + 1) = 0.1 * k * (j + 1) / 3.0;
+    q.push_back(qk);
+  }
+  FramingOptions framing;
+  framing.view_direction = Vector3(0.0, -1.0, 0.15);
+  const Camera camera = FrameBox(LinkOriginsBox(arm, q), framing);
+  const int w = camera.width, h = camera.height;
+  SnapshotOptions bare;
+  bare.render.draw_ground = false;
+  bare.draw_axes = false;
+  bare.draw_scale = false;
+  SnapshotOptions full = bare;
+  full.draw_axes = true;
+  full.draw_scale = true;
+  full.render.title = "Fig. 3: snapshots";
+  full.times = {0.0, 0.25, 0.5, 0.75, 1.0};
+  Image a, b;
+  RenderMotionSnapshots(arm, q, {}, {}, camera, bare, &a);
+  RenderMotionSnapshots(arm, q, {}, {}, camera, full, &b);
+  // Title: the top rows.
+  EXPECT_GT(Inked(b, 0, 0, w, 32), Inked(a, 0, 0, w, 32) + 100);
+  // Scale bar with its length: the bottom right corner.
+  EXPECT_GT(Inked(b, w - 260, h - 50, w, h), Inked(a, w - 260, h - 50, w, h) + 100);
+  // World axes at the origin (the arm's base): red x and green y.
+  EXPECT_GT(CountPixels(b, 0, 0, w, h, {220, 50, 50}, 40),
+            CountPixels(a, 0, 0, w, h, {220, 50, 50}, 40) + 20);
+  EXPECT_GT(CountPixels(b, 0, 0, w, h, {40, 160, 60}, 40), 0);
+  // A time label above the last posture's highest point.
+  Data d(arm);
+  ComputeForwardKinematics(arm, q.back(), &d);
+  Vector3 top = d.pose[0].p;
+  for (int i = 1; i < arm.num_links(); ++i)
+    if (d.pose[i].p.z() > top.z()) top = d.pose[i].p;
+  const Eigen::Vector2d p = Project(camera, top)->pixel;
+  const int x = static_cast<int>(p.x()), y = static_cast<int>(p.y());
+  EXPECT_GT(Inked(b, x - 40, y - 30, x + 40, y - 8), Inked(a, x - 40, y - 30, x + 40, y - 8) + 30);
+  full.times.pop_back();
+  EXPECT_THROW(RenderMotionSnapshots(arm, q, {}, {}, camera, full, &b), Error);
+}
+
 }  // namespace motid

@@ -3,6 +3,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "motid/viz/color.h"
@@ -43,8 +44,13 @@ struct ReferenceLine {
 
 enum class LegendPosition { kAuto, kTopRight, kTopLeft, kBottomRight, kBottomLeft, kNone };
 
+/// An axis label: "quantity [unit]" ("time [s]", "joint torque [N m]"); a dimensionless
+/// quantity has an empty unit ("condition number").
+std::string AxisLabel(std::string_view quantity, std::string_view unit);
+
 struct PlotOptions {
   std::string title;
+  /// Axis labels, required (IsValid): quantity and unit, as AxisLabel() writes them.
   std::string x_label;
   std::string y_label;
   int width = 900;                   ///< image width [px], >= 200
@@ -59,8 +65,9 @@ struct PlotOptions {
   /// them.
   LegendPosition legend = LegendPosition::kAuto;
 
-  /// False, with the reason in `why` (if not null), for sizes below the minimum, empty, reversed
-  /// or non-finite ranges, non-positive ranges or reference lines on logarithmic axes.
+  /// False, with the reason in `why` (if not null), for a missing axis label, sizes below the
+  /// minimum, empty, reversed or non-finite ranges, non-positive ranges or reference lines on
+  /// logarithmic axes.
   bool IsValid(std::string* why) const;
 };
 

@@ -65,7 +65,17 @@ struct RenderOptions {
   std::vector<Path> paths;           ///< depth-sorted with the model
   std::vector<PointSet> point_sets;  ///< drawn on top of the model and the paths
 
-  std::string text;  ///< overlay at the top left (e.g. "t = 1.25 s"); '\n' starts a new line
+  std::string text;   ///< overlay at the top left (e.g. "t = 1.25 s"); '\n' starts a new line
+  std::string title;  ///< centred at the top; may be empty
+
+  /// With markers: a legend at the bottom left telling the model markers (dots) from the
+  /// measured ones (crosses).
+  bool draw_legend = true;
+  /// World x, y, z axes (red, green, blue, labelled) at the world origin, and a scale bar with
+  /// its length in metres at the bottom right. Off for stills; RenderMotionSnapshots() has its
+  /// own switches, on by default.
+  bool draw_axes = false;
+  bool draw_scale = false;
 
   int supersample = 2;  ///< drawing resolution factor for anti-aliasing, 1 - 4
 
@@ -76,7 +86,9 @@ struct RenderOptions {
 
 /// Draws `model` in the posture held by `data` (after ComputeForwardKinematics()) as a stick figure
 /// with perspective, shapes sorted far to near (painter's order), anti-aliased: the ground grid,
-/// then segments, joints, frames, markers and paths, then the point sets, then the text.
+/// then segments, joints, frames, markers and paths, then the point sets, then the text, the
+/// title, the axes and scale bar if asked, and the marker legend (with draw_legend, when markers
+/// are drawn).
 /// @param model_markers_world     model markers [m], world frame, drawn as filled dots
 /// @param measured_markers_world  measured markers [m], world frame, drawn as crosses; with
 ///        draw_marker_residuals, a line joins each to the model marker of the same index, so the
@@ -105,14 +117,21 @@ struct SnapshotOptions {
   double path_width = 2.5;          ///< [px]
   Color target_color{200, 40, 40};  ///< target points, drawn as rings with a centre dot
   double target_size = 7.0;         ///< [px]
+  /// Time of each snapshot [s]: each is labelled "t = 0.5 s" above its highest link origin.
+  /// Empty: no labels; otherwise one per snapshot.
+  std::vector<double> times;
+  bool draw_axes = true;   ///< world x, y, z axes at the origin, labelled
+  bool draw_scale = true;  ///< a scale bar with its length in metres
 };
 
 /// Several instants of a motion in one picture (as in the paper's Fig. 3): the model at each
 /// configuration of `q_snapshots` (each of size model.nq()) in time order, earlier ones faded,
 /// then `end_effector_path` and options.render.paths, then `targets` (world frame [m]) and
-/// options.render.point_sets on top.
+/// options.render.point_sets on top, then the world axes, the scale bar, the time labels and
+/// options.render.title.
 /// @param[out] out  camera.width x camera.height.
-/// Throws motid::Error for an invalid camera or options, or a configuration of the wrong size.
+/// Throws motid::Error for an invalid camera or options, a configuration of the wrong size, or
+/// times that are not one finite value per snapshot.
 void RenderMotionSnapshots(const Model& model, const std::vector<VectorX>& q_snapshots,
                            const std::vector<Vector3>& end_effector_path,
                            const std::vector<Vector3>& targets, const Camera& camera,
