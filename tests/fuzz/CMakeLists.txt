@@ -1,4 +1,5 @@
-# libFuzzer harnesses for the motid io readers (TRC, C3D, marker-set YAML, MOT/STO, CSV).
+# libFuzzer harnesses for the motid io readers (TRC, C3D and its force-platform parameters,
+# marker-set YAML, MOT/STO, CSV) and the URDF reader.
 #
 # Standalone, as tools/fuzz builds them (clang only):
 #   cmake -S tests/fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++
@@ -46,9 +47,33 @@ target_link_libraries(motid_io_fuzz PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
 target_compile_options(motid_io_fuzz PRIVATE -fsanitize=fuzzer-no-link,${sanitizers}
   -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
 
-foreach(reader trc c3d marker_set opensim_table csv)
+# The URDF reader: model and spatial sources, instrumented the same way, with urdfdom, TinyXML,
+# console_bridge and assimp as the main build uses them.
+find_package(urdfdom REQUIRED)
+find_package(urdfdom_headers REQUIRED)
+find_package(console_bridge REQUIRED)
+find_package(assimp REQUIRED)
+find_path(MOTID_TINYXML_INCLUDE_DIR tinyxml.h REQUIRED)
+find_library(MOTID_TINYXML_LIBRARY tinyxml REQUIRED)
+file(GLOB model_sources CONFIGURE_DEPENDS "${motid_root}/libs/model/src/*.cc"
+  "${motid_root}/libs/spatial/src/*.cc")
+add_library(motid_model_fuzz STATIC ${model_sources})
+target_include_directories(motid_model_fuzz PUBLIC "${motid_root}/libs/model/include"
+  "${motid_root}/libs/spatial/include" PRIVATE "${motid_root}/libs/model/src")
+target_include_directories(motid_model_fuzz SYSTEM PRIVATE ${MOTID_TINYXML_INCLUDE_DIR})
+target_link_libraries(motid_model_fuzz PUBLIC Eigen3::Eigen PRIVATE urdfdom::urdfdom_model
+  urdfdom_headers::urdfdom_headers console_bridge::console_bridge assimp::assimp
+  ${MOTID_TINYXML_LIBRARY})
+target_compile_options(motid_model_fuzz PRIVATE -fsanitize=fuzzer-no-link,${sanitizers}
+  -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+
+foreach(reader trc c3d c3d_force_plate marker_set opensim_table csv urdf)
   add_executable(fuzz_${reader} ${reader}_fuzzer.cc)
-  target_link_libraries(fuzz_${reader} PRIVATE motid_io_fuzz)
+  if(reader STREQUAL urdf)
+    target_link_libraries(fuzz_${reader} PRIVATE motid_model_fuzz)
+  else()
+    target_link_libraries(fuzz_${reader} PRIVATE motid_io_fuzz)
+  endif()
   target_compile_options(fuzz_${reader} PRIVATE -fsanitize=fuzzer,${sanitizers}
     -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
   target_link_options(fuzz_${reader} PRIVATE -fsanitize=fuzzer,${sanitizers})

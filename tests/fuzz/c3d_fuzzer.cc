@@ -1,5 +1,5 @@
 // Fuzzes ReadC3d: every input must parse or throw motid::Error. What parses and encodes again
-// must decode again with the same sizes.
+// must decode again with the same sizes and without layout warnings.
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -29,7 +29,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const motid::C3dData back = motid::ReadC3d(bytes, "encoded.c3d");
   if (back.markers.num_frames() != c3d.markers.num_frames() ||
       back.markers.num_markers() != c3d.markers.num_markers() ||
-      back.analog.values.rows() != c3d.analog.values.rows())
-    __builtin_trap();
+      back.analog.values.rows() != c3d.analog.values.rows() || !back.warnings.empty())
+    __builtin_trap();  // a written file is self-consistent: no layout warnings
   return 0;
 }

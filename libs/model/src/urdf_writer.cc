@@ -259,6 +259,12 @@ class UrdfWriter {
 
   void WriteSphericalJoint(int i, const std::string& parent) {
     const Link& l = model_.link(i);
+    // The marker lists its three joints separated by blanks: names holding blanks cannot be
+    // read back.
+    if (l.joint_name.find_first_of(" \t\r\n") != std::string::npos)
+      throw Error("spherical joint '" + l.joint_name +
+                  "': a name with blanks or line breaks cannot be written to URDF (the "
+                  "<motid_spherical> joints attribute separates names by blanks)");
     const std::string jx = joint_names_.Unique(l.joint_name + "_x");
     const std::string jy = joint_names_.Unique(l.joint_name + "_y");
     const std::string jz = joint_names_.Unique(l.joint_name + "_z");

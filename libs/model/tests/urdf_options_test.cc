@@ -11,20 +11,12 @@
 #include "model_test_util.h"
 #include "motid/model/error.h"
 #include "motid/model/urdf.h"
+#include "urdf_test_util.h"
 
 namespace motid {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string ErrorOf(const std::string& xml, const UrdfOptions& options = {}) {
-  try {
-    ParseUrdfModel(xml, "bad.urdf", options);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
 
 std::string ReadErrorOf(const std::string& path) {
   try {
@@ -128,13 +120,14 @@ TEST(UrdfOptions, PackageUrisAreFoundAsRosFindsPackages) {
   // Not found: the message names the package, the folders searched and the variables.
   options.use_ros_package_path = false;
   options.package_paths = {(tmp.path / "nowhere").string()};
-  ExpectHas(ErrorOf(MeshRobot("package://absent_pkg/m.stl"), options),
+  ExpectHas(testing::UrdfErrorOf(MeshRobot("package://absent_pkg/m.stl"), options),
             {"bad.urdf:2:", "link 'base' visual", "package 'absent_pkg' not found", "nowhere",
              "MOTID_PACKAGE_PATH"});
   // The package is found but the file is not in it.
   options.package_paths = {ws.string()};
-  ExpectHas(ErrorOf(MeshRobot("package://my_robot_description/meshes/none.stl"), options),
-            {"meshes/none.stl", "not found", "desc_checkout"});
+  ExpectHas(
+      testing::UrdfErrorOf(MeshRobot("package://my_robot_description/meshes/none.stl"), options),
+      {"meshes/none.stl", "not found", "desc_checkout"});
 }
 
 TEST(UrdfOptions, MissingMeshesCanBeSkippedWithAWarning) {
@@ -161,8 +154,9 @@ std::string PointMassRobot() {
 }
 
 TEST(UrdfOptions, ZeroInertiaIsRejectedOrReadAsAPointMass) {
-  ExpectHas(ErrorOf(PointMassRobot()), {"bad.urdf:3:", "link 'tip'", "mass 0.2 kg",
-                                        "all-zero inertia", "point_mass", "accept_zero"});
+  ExpectHas(testing::UrdfErrorOf(PointMassRobot()),
+            {"bad.urdf:3:", "link 'tip'", "mass 0.2 kg", "all-zero inertia", "point_mass",
+             "accept_zero"});
   UrdfOptions options;
   options.zero_inertia = UrdfZeroInertia::kPointMass;
   options.point_mass_inertia = 2e-9;
@@ -183,7 +177,7 @@ TEST(UrdfOptions, ZeroInertiaIsRejectedOrReadAsAPointMass) {
 
   options.zero_inertia = UrdfZeroInertia::kPointMass;
   options.point_mass_inertia = 0.0;
-  ExpectHas(ErrorOf(PointMassRobot(), options), {"point_mass_inertia", "positive"});
+  ExpectHas(testing::UrdfErrorOf(PointMassRobot(), options), {"point_mass_inertia", "positive"});
 }
 
 TEST(UrdfOptions, Tx40LoadsWithAndWithoutItsMeshes) {
@@ -227,16 +221,17 @@ TEST(UrdfOptions, TreesThatAreNotTreesAreNamedAsSuch) {
     return "<joint name=\"" + n + "\" type=\"fixed\"><parent link=\"" + p + "\"/><child link=\"" +
            c + "\"/></joint>\n";
   };
-  ExpectHas(ErrorOf("<robot name=\"x\">\n" + links + joint("ja", "a", "b") + joint("jb", "b", "a") +
-                    "</robot>"),
+  ExpectHas(testing::UrdfErrorOf("<robot name=\"x\">\n" + links + joint("ja", "a", "b") +
+                                 joint("jb", "b", "a") + "</robot>"),
             {"bad.urdf:6:", "joint 'jb'", "'jb', 'ja'", "form a cycle"});
   const std::string two_parents = "<robot name=\"x\">\n" + links + joint("ja", "r", "a") +
                                   joint("jb", "r", "b") + joint("jc", "a", "b") + "</robot>";
-  ExpectHas(ErrorOf(two_parents),
+  ExpectHas(testing::UrdfErrorOf(two_parents),
             {"bad.urdf:7:", "joint 'jc'", "link 'b' is already the child of joint 'jb'", "line 6"});
-  ExpectHas(ErrorOf("<robot name=\"x\">\n<link name=\"a\"/>\n<link name=\"a\"/>\n</robot>"),
-            {"bad.urdf:3:", "link 'a' is defined twice", "line 2"});
-  EXPECT_EQ(ErrorOf(two_parents).find("duplicate"), std::string::npos);
+  ExpectHas(
+      testing::UrdfErrorOf("<robot name=\"x\">\n<link name=\"a\"/>\n<link name=\"a\"/>\n</robot>"),
+      {"bad.urdf:3:", "link 'a' is defined twice", "line 2"});
+  EXPECT_EQ(testing::UrdfErrorOf(two_parents).find("duplicate"), std::string::npos);
 }
 
 TEST(UrdfOptions, FoldersEmptyAndBinaryFilesAreNamedAsSuch) {
@@ -247,17 +242,17 @@ TEST(UrdfOptions, FoldersEmptyAndBinaryFilesAreNamedAsSuch) {
   Touch(tmp.path / "mesh.urdf", std::string("solid\0\x01\x02", 8));
   ExpectHas(ReadErrorOf((tmp.path / "mesh.urdf").string()),
             {"mesh.urdf", "not a text file", "byte 5"});
-  ExpectHas(ErrorOf(""), {"bad.urdf", "document is empty"});
+  ExpectHas(testing::UrdfErrorOf(""), {"bad.urdf", "document is empty"});
   // A UTF-8 sequence cut off at the end made TinyXML read past the buffer (found by fuzzing).
-  ExpectHas(ErrorOf("<robot name=\"r\"><link name=\"a\"/><child link=\"\xe7<l\xe7"),
+  ExpectHas(testing::UrdfErrorOf("<robot name=\"r\"><link name=\"a\"/><child link=\"\xe7<l\xe7"),
             {"bad.urdf", "not UTF-8 text", "byte 45"});
-  ExpectHas(ErrorOf("<robot name=\"caf\xe9\"><link name=\"a\"/></robot>"),
+  ExpectHas(testing::UrdfErrorOf("<robot name=\"caf\xe9\"><link name=\"a\"/></robot>"),
             {"not UTF-8 text (byte 16)"});
   EXPECT_EQ(ParseUrdf("<robot name=\"caf\xc3\xa9\"><link name=\"\xe2\x82\xac\"/></robot>", "u.urdf")
                 .link(0)
                 .name,
             "\xe2\x82\xac");
-  EXPECT_EQ(ErrorOf("").find(":0:0"), std::string::npos);
+  EXPECT_EQ(testing::UrdfErrorOf("").find(":0:0"), std::string::npos);
 }
 
 TEST(UrdfOptions, UrdfPathsAreRecognisedInAnyCase) {

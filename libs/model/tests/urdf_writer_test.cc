@@ -221,6 +221,18 @@ TEST(WriteUrdf, WhatUrdfCannotHold) {
     EXPECT_NE(std::string(e.what()).find("link 'ghost'"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(std::filesystem::exists("/tmp/ghost.urdf"));
+  // A spherical joint whose name holds a line break (read from a URDF marker's name) cannot
+  // be listed in the marker's blank-separated joints attribute (found by fuzzing).
+  ModelBuilder s("s");
+  s.AddLink("base", -1, FixedJoint{}, Transform(), I);
+  s.AddLink("b", 0, SphericalJoint{}, Transform(), I, "ball\nx");
+  try {
+    UrdfString(s.Finalize());
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("spherical joint 'ball"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("blanks"), std::string::npos) << e.what();
+  }
 }
 
 void ExpectSameGeometry(const std::vector<LinkGeometry>& a, const std::vector<LinkGeometry>& b) {
