@@ -14,6 +14,11 @@ option(MOTID_BUILD_APPS "Build the motid command" ON)
 option(MOTID_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(MOTID_WERROR "Treat compiler warnings as errors" OFF)
 option(MOTID_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MOTID_TSAN "Build with ThreadSanitizer (tools/test --tsan); not with MOTID_SANITIZE" OFF)
+if(MOTID_TSAN AND MOTID_SANITIZE)
+  message(FATAL_ERROR "MOTID_TSAN and MOTID_SANITIZE cannot be combined (ThreadSanitizer and "
+                      "AddressSanitizer exclude each other); use separate build folders")
+endif()
 option(MOTID_NATIVE "Compile for the host CPU (-march=native); only safe when no prebuilt Eigen-using library (KDL, Ceres) is linked into the same binary" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
