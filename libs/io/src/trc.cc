@@ -136,8 +136,15 @@ MarkerTrajectories ReadTrc(std::istream& in, std::string_view name, TrcHeader* h
     if (cells.size() < 2 || internal::ToLower(cells[0]) != "frame#" ||
         internal::ToLower(cells[1]) != "time")
       throw TextError(name, reader.line(), "labels", "line 4 must start with 'Frame#' and 'Time'");
-    for (std::size_t i = 2; i < cells.size(); ++i)
-      if (!cells[i].empty()) out.labels.emplace_back(cells[i]);
+    for (std::size_t i = 2; i < cells.size(); ++i) {
+      if (cells[i].empty()) continue;
+      for (std::size_t j = 0; j < out.labels.size(); ++j)
+        if (out.labels[j] == cells[i])
+          throw TextError(name, reader.line(), cells[i],
+                          "marker label given twice (markers " + std::to_string(j + 1) + " and " +
+                              std::to_string(out.labels.size() + 1) + ")");
+      out.labels.emplace_back(cells[i]);
+    }
   }
   if (static_cast<long long>(out.labels.size()) != header.num_markers)
     throw TextError(name, reader.line(), "NumMarkers",
@@ -171,6 +178,10 @@ MarkerTrajectories ReadTrc(std::istream& in, std::string_view name, TrcHeader* h
     if (!t || !std::isfinite(*t))
       throw TextError(name, reader.line(), "Time",
                       "expected a finite number, got '" + std::string(cells[1]) + "'");
+    if (!times.empty() && *t < times.back())
+      throw TextError(name, reader.line(), "Time",
+                      "time runs backwards: " + internal::FormatShortest(*t) + " after " +
+                          internal::FormatShortest(times.back()) + " on the previous data row");
     frames.push_back(static_cast<int>(*frame));
     times.push_back(*t);
     for (std::size_t j = 0; j < m; ++j) {
@@ -221,8 +232,8 @@ void WriteTrc(std::ostream& out, const MarkerTrajectories& markers, std::string_
   for (const std::string& l : markers.labels)
     if (l.empty() || l.find_first_of("\t\r\n") != std::string::npos || internal::IsBlank(l))
       throw Error("WriteTrc: marker label '" + l + "' is empty or holds a tab or line break");
-  if (options.significant_digits < 1 || options.significant_digits > 17)
-    throw Error("WriteTrc: significant_digits must be in [1, 17]");
+  if (options.significant_digits < 0 || options.significant_digits > 17)
+    throw Error("WriteTrc: significant_digits must be in [0, 17]");
   if ((markers.positions.array().isInf()).any())
     throw Error("WriteTrc: positions hold an infinite value (use NaN for missing samples)");
   const int f = markers.num_frames();
@@ -254,8 +265,10 @@ void WriteTrc(std::ostream& out, const MarkerTrajectories& markers, std::string_
         if (missing) {
           if (!options.missing_as_empty) out << "NaN";
         } else {
-          out << internal::FormatSignificant(markers.positions(i, 3 * j + k) * scale,
-                                             options.significant_digits);
+          const double x = markers.positions(i, 3 * j + k);
+          out << (options.significant_digits == 0
+                      ? internal::FormatShortestScaled(x, scale, MetresPer(options.units))
+                      : internal::FormatSignificant(x * scale, options.significant_digits));
         }
       }
     }
