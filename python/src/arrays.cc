@@ -13,10 +13,17 @@ std::string ShapeOf(const py::array& a) {
   return s + (a.ndim() == 1 ? ",)" : ")");
 }
 
+// For an ndarray: dtype float64 in native byte order.
+bool IsNativeFloat64(PyObject* a) {
+  const py::detail::PyArrayDescr_Proxy* descr =
+      py::detail::array_descriptor_proxy(py::detail::array_proxy(a)->descr);
+  return descr->type_num == py::detail::npy_api::NPY_DOUBLE_ && descr->byteorder != '>';
+}
+
 // The checks every out= array passes: float64, writable, the shape, and a layout Eigen can write.
 void CheckOut(const py::array& out, py::ssize_t rows, py::ssize_t cols, const char* name) {
   const std::string expected = ShapeText(rows, cols);
-  if (!out.dtype().is(py::dtype::of<double>()))
+  if (!IsNativeFloat64(out.ptr()) || !(out.flags() & py::detail::npy_api::NPY_ARRAY_ALIGNED_))
     throw py::value_error(std::string(name) + ": expected a float64 array of shape " + expected +
                           ", got dtype " + py::str(out.dtype()).cast<std::string>());
   const bool shape_ok = cols < 0 ? out.ndim() == 1 && out.shape(0) == rows
@@ -33,6 +40,14 @@ void CheckOut(const py::array& out, py::ssize_t rows, py::ssize_t cols, const ch
 }
 
 }  // namespace
+
+bool InArray::IsReady(py::handle src) {
+  constexpr int kFlags =
+      py::detail::npy_api::NPY_ARRAY_C_CONTIGUOUS_ | py::detail::npy_api::NPY_ARRAY_ALIGNED_;
+  PyObject* a = src.ptr();
+  if (!py::detail::npy_api::get().PyArray_Check_(a)) return false;
+  return (py::detail::array_proxy(a)->flags & kFlags) == kFlags && IsNativeFloat64(a);
+}
 
 std::string ShapeText(py::ssize_t rows, py::ssize_t cols) {
   return cols < 0 ? "(" + std::to_string(rows) + ",)"

@@ -16,8 +16,18 @@ namespace motid::python {
 
 namespace py = pybind11;
 
-/// A float64 input; other dtypes and layouts are converted (a copy), non-numbers raise TypeError.
-using InArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
+/// A float64 input array. An aligned, C-contiguous, native float64 ndarray is taken as it is
+/// (checked in a few loads, so that a call costs little); anything else that NumPy can convert
+/// (lists, other dtypes or layouts) is converted to one (a copy); the rest raises TypeError.
+class InArray : public py::array {
+ public:
+  InArray() = default;
+  InArray(py::array a) : py::array(std::move(a)) {}  // NOLINT: from the type caster
+  const double* data() const { return static_cast<const double*>(py::array::data()); }
+
+  /// True if `src` is an ndarray usable without conversion.
+  static bool IsReady(py::handle src);
+};
 /// Column-major output matrix (what Eigen writes without a copy).
 using FArray = py::array_t<double, py::array::f_style>;
 
@@ -44,3 +54,29 @@ inline Eigen::Map<MatrixX> MapMatrix(py::array_t<double>& a) {
 }
 
 }  // namespace motid::python
+
+namespace pybind11::detail {
+
+template <>
+struct type_caster<motid::python::InArray> {
+  PYBIND11_TYPE_CASTER(motid::python::InArray, const_name("numpy.ndarray[numpy.float64]"));
+  bool load(handle src, bool convert) {
+    if (motid::python::InArray::IsReady(src)) {
+      value = reinterpret_borrow<array>(src);
+      return true;
+    }
+    if (!convert) return false;
+    auto converted = array_t<double, array::c_style | array::forcecast>::ensure(src);
+    if (!converted) {
+      PyErr_Clear();
+      return false;
+    }
+    value = std::move(converted);
+    return true;
+  }
+  static handle cast(const motid::python::InArray& a, return_value_policy, handle) {
+    return a.inc_ref();
+  }
+};
+
+}  // namespace pybind11::detail
