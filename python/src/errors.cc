@@ -1,10 +1,16 @@
 // motid's exceptions as Python ones, with the same message text as the motid command prints:
-// motid::Error (bad input: a file, configuration, model or argument) -> ValueError; any other
-// std::exception (a computation that failed) -> RuntimeError.
+// motid::Error of bad input (a file, configuration, model or argument) -> ValueError; an Error of a
+// computation that failed, and any other std::exception, -> RuntimeError.
 #include <exception>
 
 #include "bindings.h"
+// motid::Error lives in motid/core/error.h, with its two tiers, once libs/core exists.
+#if __has_include("motid/core/error.h")
+#include "motid/core/error.h"
+#define MOTID_PYTHON_ERROR_TIERS 1
+#else
 #include "motid/model/error.h"
+#endif
 
 namespace motid::python {
 
@@ -13,7 +19,12 @@ void BindErrors(py::module_&) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const Error& e) {
-      PyErr_SetString(PyExc_ValueError, e.what());
+#ifdef MOTID_PYTHON_ERROR_TIERS
+      const bool bad_input = e.tier() == ErrorTier::kBadInput;
+#else
+      const bool bad_input = true;
+#endif
+      PyErr_SetString(bad_input ? PyExc_ValueError : PyExc_RuntimeError, e.what());
     }
   });
 }
