@@ -59,11 +59,33 @@ pybind11_add_module(_motid MODULE NO_EXTRAS
   src/bind_regressor.cc src/bind_trajectory.cc)
 target_link_libraries(_motid PRIVATE motid::cmtm motid::ident motid::bspline motid_build_options)
 target_compile_definitions(_motid PRIVATE MOTID_VERSION="${PROJECT_VERSION}")
+# The pipelines read the configs of the motid command with its own config layer: the command's
+# code as a library where the build has one (motid_app), else its config sources.
+if(TARGET motid_app)
+  set_target_properties(motid_app PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  set(motid_python_config motid_app)
+elseif(TARGET motid)
+  find_package(yaml-cpp REQUIRED)
+  find_package(CLI11 CONFIG REQUIRED)
+  set(motid_app_dir "${PROJECT_SOURCE_DIR}/apps/motid")
+  add_library(motid_python_config STATIC "${motid_app_dir}/common.cc"
+                                         "${motid_app_dir}/optimize_config.cc")
+  target_include_directories(motid_python_config PUBLIC "${motid_app_dir}")
+  target_link_libraries(motid_python_config PUBLIC motid::motion motid::viz yaml-cpp CLI11::CLI11
+                                            PRIVATE motid_build_options)
+  set_target_properties(motid_python_config PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  set(motid_python_config motid_python_config)
+endif()
+if(motid_python_config)
+  target_sources(_motid PRIVATE src/bind_pipelines.cc)
+  target_link_libraries(_motid PRIVATE ${motid_python_config})
+  target_compile_definitions(_motid PRIVATE MOTID_PYTHON_PIPELINES)
+endif()
 set_target_properties(_motid PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY "${MOTID_PYTHON_PACKAGE_DIR}"
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
-set(motid_python_files __init__.py __init__.pyi py.typed)
+set(motid_python_files __init__.py _pipelines.py __init__.pyi py.typed)
 foreach(file IN LISTS motid_python_files)
   configure_file(motid/${file} "${MOTID_PYTHON_PACKAGE_DIR}/${file}" COPYONLY)
 endforeach()
@@ -93,8 +115,4 @@ if(MOTID_BUILD_TESTS)
             "-DEXPECTED_VERSION=${PROJECT_VERSION}"
             -P "${CMAKE_CURRENT_SOURCE_DIR}/tests/run_install_test.cmake")
   set_tests_properties(python_import_installed PROPERTIES LABELS "python;install" TIMEOUT 600)
-  if(MOTID_BUILD_BENCHMARKS)
-    motid_add_benchmark(python_overhead_benchmark SOURCES benchmarks/overhead_benchmark.cc
-      DEPS motid::cmtm motid::test_support)
-  endif()
 endif()

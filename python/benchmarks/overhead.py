@@ -1,5 +1,6 @@
 """The Python side of the call-overhead measurement (tools/bench-python): timeit of the calls that
-python_overhead_benchmark times in C++, on the same models.
+benchmarks/jacobians_benchmark times in C++ (BM_InverseDynamics, BM_TorqueJacobianFull), on the
+same models (benchmarks/benchmark_common.h: Arg 0 the humanoid, N a serial chain of seed 1).
 
     overhead.py CPP_BENCHMARK.json   (Google Benchmark's JSON output of the same run)
 
@@ -15,7 +16,7 @@ import numpy as np
 
 import motid
 
-MODELS = {0: ("humanoid", motid.humanoid), 25: ("serial25", lambda: motid.serial_chain(25))}
+MODELS = {0: ("humanoid", motid.humanoid), 25: ("serial25", lambda: motid.serial_chain(25, seed=1))}
 
 
 def python_times(arg):
@@ -29,7 +30,7 @@ def python_times(arg):
         "BM_InverseDynamics": (lambda: motid.inverse_dynamics(model, data, q, qd, qdd, out=tau),
                                lambda: motid.inverse_dynamics(model, data, q, qd, qdd, tau),
                                lambda: motid.inverse_dynamics(model, data, q, qd, qdd)),
-        "BM_TorqueJacobian": (lambda: motid.torque_jacobian(model, data, q, qd, qdd, out=J),
+        "BM_TorqueJacobianFull": (lambda: motid.torque_jacobian(model, data, q, qd, qdd, out=J),
                               lambda: motid.torque_jacobian(model, data, q, qd, qdd, False, J),
                               lambda: motid.torque_jacobian(model, data, q, qd, qdd)),
     }
@@ -60,7 +61,7 @@ def main():
             c = b["cpu_time"] * scale
             overhead = max(times) - c
             worst = max(worst, overhead)
-            print(f"{name[3:]:<16} {label:<9} {c:7.0f} " + " ".join(f"{t:7.0f}" for t in times) +
+            print(f"{name[3:].replace('Full', ''):<16} {label:<9} {c:7.0f} " + " ".join(f"{t:7.0f}" for t in times) +
                   f" {overhead:9.0f} {max(times) / c:6.2f}")
     print(f"largest per-call overhead: {worst / 1000:.2f} us (bar: 1.5 us)")
     return 0 if worst <= 1500 else 1

@@ -1,7 +1,7 @@
 # Type stub of the motid package (the _motid bindings and the pure-Python load()). Shapes use
 # nv = model.nv; matrices returned or passed as out= are Fortran-ordered float64 arrays.
 from os import PathLike
-from typing import Iterable, Optional, Union
+from typing import Any, Iterable, Mapping, Optional, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -182,3 +182,12 @@ class FourierTrajectory(JointTrajectory):
     def parameters_from_coefficients(self, coefficients: ArrayLike) -> Array: ...
 
 def bspline_num_bases(degree: int, t_start: float, t_end: float, spacing: float) -> int: ...
+
+class Result:
+    """A pipeline's outcome: summary (dict) and arrays (dict of NumPy arrays, also attributes)."""
+    summary: dict[str, Any]
+    arrays: dict[str, Array]
+    def __getattr__(self, name: str) -> Array: ...
+
+def optimize(config: Union[Mapping[str, Any], str, PathLike[str]]) -> Result:
+    """The motion optimization of `motid optimize`, from the same config (dict or YAML path)."""

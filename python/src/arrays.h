@@ -37,6 +37,14 @@ std::string ShapeText(py::ssize_t rows, py::ssize_t cols = -1);
 /// Throws ValueError "<name>: expected shape (n,), got (...)" unless `a` is 1-D of size n.
 Eigen::Map<const VectorX> VectorArg(const InArray& a, py::ssize_t n, const char* name);
 
+/// A state (q, qd, qdd), each checked to be (nv,).
+struct StateArgs {
+  Eigen::Map<const VectorX> q, qd, qdd;
+};
+inline StateArgs StateOf(py::ssize_t nv, const InArray& q, const InArray& qd, const InArray& qdd) {
+  return {VectorArg(q, nv, "q"), VectorArg(qd, nv, "qd"), VectorArg(qdd, nv, "qdd")};
+}
+
 /// A new 1-D array of size n, or `out` after checking it is a writable, contiguous float64 array
 /// of shape (n,) (ValueError naming "out" otherwise).
 py::array_t<double> VectorOut(const std::optional<py::array>& out, py::ssize_t n);

@@ -37,16 +37,40 @@ Data& TermsOf(const Model& model, ModelData& data, bool need_dynamics, const cha
 
 using Getter = void (*)(const Model&, const Data&, int, JacobianVariables, Eigen::Ref<MatrixX>);
 
+// A Jacobian read out of the prepared terms for one link.
+struct ReadOut {
+  const char* name;
+  Getter get;
+  int rows;  // -1: the joint's number of coordinates
+  bool dynamics;
+  const char* shape;
+  const char* doc;
+};
+
+constexpr ReadOut kReadOuts[] = {
+    {"link_motion_jacobian", &GetLinkMotionJacobian, 18, false, "J (18, 3nv)",
+     "J_j of Eq. 51 for link j (index or name): rows [dalpha; dv; dvdot] (Eq. 18), each 6 rows\n"
+     "[linear; angular] in the link frame. With the terms of dynamics the dvdot rows are those of\n"
+     "the acceleration relative to free fall (gravity as base acceleration)."},
+    {"link_force_jacobian", &GetLinkForceJacobian, 6, true, "L (6, 3nv)",
+     "L_j of Eqs. 60, 64: the variation of the link's inertial force f_j (Eq. 13, gravity\n"
+     "included) in the link frame [N, N m]."},
+    {"joint_force_jacobian", &GetJointForceJacobian, 6, true, "N (6, 3nv)",
+     "N_j of Eqs. 66, 78: the variation of the constraint force f_j^{p(j)} of the link's joint,\n"
+     "link frame, in O(N)."},
+    {"torque_jacobian_rows", &GetTorqueJacobianRows, -1, true, "(n_j, 3nv)",
+     "The rows of dtau/dx of the link's joint (n_j its coordinates), K_j^T N_j (Eq. 78), in O(N)."},
+};
+
 py::array_t<double> ReadJacobian(const Model& model, ModelData& data, const LinkArg& link,
-                                 bool tangent, const OptArray& out, Getter get, int rows,
-                                 bool need_dynamics, const char* what) {
-  const Data& d = TermsOf(model, data, need_dynamics, what);
+                                 bool tangent, const OptArray& out, const ReadOut& r) {
+  const Data& d = TermsOf(model, data, r.dynamics, r.name);
   const int i = LinkIndex(model, link);
-  if (rows < 0) rows = model.link(i).nv;
+  const int rows = r.rows < 0 ? model.link(i).nv : r.rows;
   py::array_t<double> result = MatrixOut(out, rows, 3 * model.nv());
   Eigen::Map<MatrixX> J = MapMatrix(result);
   py::gil_scoped_release release;
-  get(model, d, i, Variables(tangent), J);
+  r.get(model, d, i, Variables(tangent), J);
   return result;
 }
 
@@ -72,10 +96,9 @@ void BindDynamics(py::module_& m) {
           ComputeForwardKinematics(model, q_, &d);
           return;
         }
-        const auto qd_ = VectorArg(*qd, nv, "qd");
-        const auto qdd_ = VectorArg(*qdd, nv, "qdd");
+        const StateArgs x = StateOf(nv, q, *qd, *qdd);
         py::gil_scoped_release release;
-        ComputeForwardKinematics(model, q_, qd_, qdd_, &d);
+        ComputeForwardKinematics(model, x.q, x.qd, x.qdd, &d);
       },
       py::arg("model"), py::arg("data"), py::arg("q"), py::arg("qd") = py::none(),
       py::arg("qdd") = py::none(),
@@ -91,15 +114,13 @@ Read them with data.pose(link), data.velocity(link), data.acceleration(link).)do
          const InArray& qdd, const OptArray& out) {
         Data& d = DataOf(model, data);
         const int nv = model.nv();
-        const auto q_ = VectorArg(q, nv, "q");
-        const auto qd_ = VectorArg(qd, nv, "qd");
-        const auto qdd_ = VectorArg(qdd, nv, "qdd");
+        const StateArgs x = StateOf(nv, q, qd, qdd);
         py::array_t<double> tau = VectorOut(out, nv);
         Eigen::Map<VectorX> tau_ = MapVector(tau);
         data.terms = TermsState::kNone;
         {
           py::gil_scoped_release release;
-          tau_ = ComputeInverseDynamics(model, q_, qd_, qdd_, &d);
+          tau_ = ComputeInverseDynamics(model, x.q, x.qd, x.qdd, &d);
         }
         return tau;
       },
@@ -118,14 +139,12 @@ into (then returned).)doc");
          const InArray& qdd, bool dynamics) {
         Data& d = DataOf(model, data);
         const int nv = model.nv();
-        const auto q_ = VectorArg(q, nv, "q");
-        const auto qd_ = VectorArg(qd, nv, "qd");
-        const auto qdd_ = VectorArg(qdd, nv, "qdd");
+        const StateArgs x = StateOf(nv, q, qd, qdd);
         data.terms = TermsState::kNone;
         {
           py::gil_scoped_release release;
           ComputeJacobianTerms(
-              model, q_, qd_, qdd_,
+              model, x.q, x.qd, x.qdd,
               dynamics ? JacobianTermsKind::kDynamics : JacobianTermsKind::kKinematics, &d);
         }
         data.terms = dynamics ? TermsState::kDynamics : TermsState::kKinematics;
@@ -139,76 +158,22 @@ gravity as base acceleration: all Jacobians) or kinematics with the world at res
 link-motion Jacobians only). Then call link_motion_jacobian, link_force_jacobian,
 joint_force_jacobian, torque_jacobian_rows or torque_jacobian_transpose_product any number of times.)doc");
 
-  m.def(
-      "link_motion_jacobian",
-      [](const Model& model, ModelData& data, const LinkArg& link, bool tangent,
-         const OptArray& out) {
-        return ReadJacobian(model, data, link, tangent, out, &GetLinkMotionJacobian, 18, false,
-                            "link_motion_jacobian");
-      },
-      py::arg("model"), py::arg("data"), py::arg("link"), py::arg("tangent") = false,
-      py::arg("out") = py::none(),
-      (std::string(
-           R"doc(link_motion_jacobian(model, data, link, tangent=False, out=None) -> J (18, 3nv)
-
-J_j of Eq. 51 for link j (index or name): rows [dalpha; dv; dvdot] (Eq. 18), each 6 rows
-[linear; angular] in the link frame. )doc") +
-       kColumns + "\nAfter compute_jacobian_terms. out: a Fortran-ordered float64 array (18, 3nv).")
-          .c_str());
-
-  m.def(
-      "link_force_jacobian",
-      [](const Model& model, ModelData& data, const LinkArg& link, bool tangent,
-         const OptArray& out) {
-        return ReadJacobian(model, data, link, tangent, out, &GetLinkForceJacobian, 6, true,
-                            "link_force_jacobian");
-      },
-      py::arg("model"), py::arg("data"), py::arg("link"), py::arg("tangent") = false,
-      py::arg("out") = py::none(),
-      (std::string(
-           R"doc(link_force_jacobian(model, data, link, tangent=False, out=None) -> L (6, 3nv)
-
-L_j of Eqs. 60, 64: the variation of the link's inertial force f_j (Eq. 13, gravity included) in
-the link frame [N, N m]. )doc") +
-       kColumns +
-       "\nAfter compute_jacobian_terms(dynamics=True). out: Fortran-ordered float64 (6, 3nv).")
-          .c_str());
-
-  m.def(
-      "joint_force_jacobian",
-      [](const Model& model, ModelData& data, const LinkArg& link, bool tangent,
-         const OptArray& out) {
-        return ReadJacobian(model, data, link, tangent, out, &GetJointForceJacobian, 6, true,
-                            "joint_force_jacobian");
-      },
-      py::arg("model"), py::arg("data"), py::arg("link"), py::arg("tangent") = false,
-      py::arg("out") = py::none(),
-      (std::string(
-           R"doc(joint_force_jacobian(model, data, link, tangent=False, out=None) -> N (6, 3nv)
-
-N_j of Eqs. 66, 78: the variation of the constraint force f_j^{p(j)} of the link's joint, link
-frame, in O(N). )doc") +
-       kColumns +
-       "\nAfter compute_jacobian_terms(dynamics=True). out: Fortran-ordered float64 (6, 3nv).")
-          .c_str());
-
-  m.def(
-      "torque_jacobian_rows",
-      [](const Model& model, ModelData& data, const LinkArg& link, bool tangent,
-         const OptArray& out) {
-        return ReadJacobian(model, data, link, tangent, out, &GetTorqueJacobianRows, -1, true,
-                            "torque_jacobian_rows");
-      },
-      py::arg("model"), py::arg("data"), py::arg("link"), py::arg("tangent") = false,
-      py::arg("out") = py::none(),
-      (std::string(
-           R"doc(torque_jacobian_rows(model, data, link, tangent=False, out=None) -> (n_j, 3nv)
-
-The rows of dtau/dx of the link's joint (n_j its coordinates), K_j^T N_j (Eq. 78), in O(N).
-)doc") +
-       kColumns +
-       "\nAfter compute_jacobian_terms(dynamics=True). out: Fortran-ordered float64 (n_j, 3nv).")
-          .c_str());
+  for (const ReadOut& r : kReadOuts) {
+    const ReadOut* read_out = &r;
+    m.def(
+        r.name,
+        [read_out](const Model& model, ModelData& data, const LinkArg& link, bool tangent,
+                   const OptArray& out) {
+          return ReadJacobian(model, data, link, tangent, out, *read_out);
+        },
+        py::arg("model"), py::arg("data"), py::arg("link"), py::arg("tangent") = false,
+        py::arg("out") = py::none(),
+        (std::string(r.name) + "(model, data, link, tangent=False, out=None) -> " + r.shape +
+         "\n\n" + r.doc + "\n" + kColumns + "\nAfter compute_jacobian_terms" +
+         (r.dynamics ? "(dynamics=True)" : "") + ". out: a Fortran-ordered float64 array " +
+         r.shape + ".")
+            .c_str());
+  }
 
   m.def(
       "torque_jacobian",
@@ -216,15 +181,13 @@ The rows of dtau/dx of the link's joint (n_j its coordinates), K_j^T N_j (Eq. 78
          const InArray& qdd, bool tangent, const OptArray& out) {
         Data& d = DataOf(model, data);
         const int nv = model.nv();
-        const auto q_ = VectorArg(q, nv, "q");
-        const auto qd_ = VectorArg(qd, nv, "qd");
-        const auto qdd_ = VectorArg(qdd, nv, "qdd");
+        const StateArgs x = StateOf(nv, q, qd, qdd);
         py::array_t<double> result = MatrixOut(out, nv, 3 * nv);
         Eigen::Map<MatrixX> J = MapMatrix(result);
         data.terms = TermsState::kNone;
         {
           py::gil_scoped_release release;
-          ComputeJacobianTerms(model, q_, qd_, qdd_, JacobianTermsKind::kDynamics, &d);
+          ComputeJacobianTerms(model, x.q, x.qd, x.qdd, JacobianTermsKind::kDynamics, &d);
           GetTorqueJacobian(model, &d, Variables(tangent), J);
         }
         data.terms = TermsState::kDynamics;

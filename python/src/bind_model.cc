@@ -1,6 +1,7 @@
 // motid.Model, motid.Data and the model sources: URDF files and the built-in models.
 #include <cstdint>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <pybind11/eigen.h>
@@ -22,6 +23,23 @@ VectorX CoordinateLimits(const Model& model, double JointLimits::*field, double 
   for (const Link& link : model.links())
     if (link.nv == 1) out[link.idx_v] = link.limits.*field;
   return out;
+}
+
+// A Model property listing one field of every link.
+template <typename Field>
+auto PerLink(Field field) {
+  return [field](const Model& model) {
+    std::vector<std::decay_t<decltype(model.link(0).*field)>> values;
+    for (const Link& link : model.links()) values.push_back(link.*field);
+    return values;
+  };
+}
+
+// A Data method returning the 6-vector of one link from a per-link array of Data.
+auto LinkVector(std::vector<Vector6> Data::*field) {
+  return [field](const ModelData& d, const LinkArg& link) {
+    return Vector6((d.data.*field)[LinkIndex(*d.model, link)]);
+  };
 }
 
 Eigen::Matrix4d Homogeneous(const Transform& A) {
@@ -48,21 +66,10 @@ spherical joints use rotation vectors, free joints translation + rotation vector
       .def_property_readonly(
           "gravity", [](const Model& model) { return Vector3(model.gravity()); },
           "Gravity in the world frame, shape (3,) [m/s^2].")
+      .def_property_readonly("link_names", PerLink(&Link::name),
+                             "Names of the links, in link order.")
       .def_property_readonly(
-          "link_names",
-          [](const Model& model) {
-            std::vector<std::string> names;
-            for (const Link& link : model.links()) names.push_back(link.name);
-            return names;
-          },
-          "Names of the links, in link order.")
-      .def_property_readonly(
-          "joint_names",
-          [](const Model& model) {
-            std::vector<std::string> names;
-            for (const Link& link : model.links()) names.push_back(link.joint_name);
-            return names;
-          },
+          "joint_names", PerLink(&Link::joint_name),
           "Names of the joints, one per link (the joint between the link and its parent).")
       .def_property_readonly(
           "joint_types",
@@ -73,30 +80,13 @@ spherical joints use rotation vectors, free joints translation + rotation vector
             return types;
           },
           "Joint type per link: 'fixed', 'revolute', 'prismatic', 'spherical' or 'free'.")
+      .def_property_readonly("parents", PerLink(&Link::parent),
+                             "Parent link index per link (-1: the world).")
       .def_property_readonly(
-          "parents",
-          [](const Model& model) {
-            std::vector<int> parents;
-            for (const Link& link : model.links()) parents.push_back(link.parent);
-            return parents;
-          },
-          "Parent link index per link (-1: the world).")
-      .def_property_readonly(
-          "idx_v",
-          [](const Model& model) {
-            std::vector<int> idx;
-            for (const Link& link : model.links()) idx.push_back(link.idx_v);
-            return idx;
-          },
+          "idx_v", PerLink(&Link::idx_v),
           "Per link: the first index of its joint's coordinates in q, qd, qdd and tau.")
-      .def_property_readonly(
-          "nv_per_link",
-          [](const Model& model) {
-            std::vector<int> nv;
-            for (const Link& link : model.links()) nv.push_back(link.nv);
-            return nv;
-          },
-          "Per link: the number of coordinates of its joint (0, 1, 3 or 6).")
+      .def_property_readonly("nv_per_link", PerLink(&Link::nv),
+                             "Per link: the number of coordinates of its joint (0, 1, 3 or 6).")
       .def_property_readonly(
           "lower_limits",
           [](const Model& m) { return CoordinateLimits(m, &JointLimits::lower, -INFINITY); },
@@ -161,38 +151,18 @@ the last computation, all in link frames; 6-vectors are [linear; angular] (paper
           py::arg("link"),
           "pose(link: int | str) -> array (4, 4)\n\nA_i: the link frame in the world as a "
           "homogeneous transform [m], after forward_kinematics.")
-      .def(
-          "velocity",
-          [](const ModelData& d, const LinkArg& link) {
-            return Vector6(d.data.v[LinkIndex(*d.model, link)]);
-          },
-          py::arg("link"),
-          "velocity(link: int | str) -> array (6,)\n\nv_i (Eq. 7): body twist [v; omega] in the "
-          "link frame [m/s, rad/s], after forward_kinematics with qd.")
-      .def(
-          "acceleration",
-          [](const ModelData& d, const LinkArg& link) {
-            return Vector6(d.data.vdot[LinkIndex(*d.model, link)]);
-          },
-          py::arg("link"),
-          "acceleration(link: int | str) -> array (6,)\n\nvdot_i: its time derivative in the "
-          "link frame [m/s^2, rad/s^2]; after inverse_dynamics it is relative to free fall.")
-      .def(
-          "link_force",
-          [](const ModelData& d, const LinkArg& link) {
-            return Vector6(d.data.f[LinkIndex(*d.model, link)]);
-          },
-          py::arg("link"),
-          "link_force(link: int | str) -> array (6,)\n\nf_i (Eq. 13): inertial force [N, N m] of "
-          "the link in its frame, gravity included, after inverse_dynamics.")
-      .def(
-          "joint_force",
-          [](const ModelData& d, const LinkArg& link) {
-            return Vector6(d.data.f_joint[LinkIndex(*d.model, link)]);
-          },
-          py::arg("link"),
-          "joint_force(link: int | str) -> array (6,)\n\nf_i^{p(i)} (Eq. 38): the constraint "
-          "force of the link's joint [N, N m], link frame, after inverse_dynamics.")
+      .def("velocity", LinkVector(&Data::v), py::arg("link"),
+           "velocity(link: int | str) -> array (6,)\n\nv_i (Eq. 7): body twist [v; omega] in the "
+           "link frame [m/s, rad/s], after forward_kinematics with qd.")
+      .def("acceleration", LinkVector(&Data::vdot), py::arg("link"),
+           "acceleration(link: int | str) -> array (6,)\n\nvdot_i: its time derivative in the "
+           "link frame [m/s^2, rad/s^2]; after inverse_dynamics it is relative to free fall.")
+      .def("link_force", LinkVector(&Data::f), py::arg("link"),
+           "link_force(link: int | str) -> array (6,)\n\nf_i (Eq. 13): inertial force [N, N m] of "
+           "the link in its frame, gravity included, after inverse_dynamics.")
+      .def("joint_force", LinkVector(&Data::f_joint), py::arg("link"),
+           "joint_force(link: int | str) -> array (6,)\n\nf_i^{p(i)} (Eq. 38): the constraint "
+           "force of the link's joint [N, N m], link frame, after inverse_dynamics.")
       .def_property_readonly(
           "model", [](const ModelData& d) { return d.model; }, py::return_value_policy::reference,
           "The Model this workspace belongs to.");

@@ -85,14 +85,12 @@ friction fc tanh(qd / coulomb_velocity), offset fo, rotor inertia Ia qdd (docs/i
          const InArray& qdd, const std::optional<py::array>& out) {
         RegressorData& r = RegressorOf(model, reg).data;
         const int nv = model.nv();
-        const auto q_ = VectorArg(q, nv, "q");
-        const auto qd_ = VectorArg(qd, nv, "qd");
-        const auto qdd_ = VectorArg(qdd, nv, "qdd");
+        const StateArgs x = StateOf(nv, q, qd, qdd);
         py::array_t<double> result = MatrixOut(out, nv, r.num_columns());
         Eigen::Map<MatrixX> Y = MapMatrix(result);
         {
           py::gil_scoped_release release;
-          Y = ComputeRegressor(model, q_, qd_, qdd_, &r);
+          Y = ComputeRegressor(model, x.q, x.qd, x.qdd, &r);
         }
         return result;
       },

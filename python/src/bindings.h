@@ -39,5 +39,6 @@ void BindModel(py::module_& m);
 void BindDynamics(py::module_& m);
 void BindRegressor(py::module_& m);
 void BindTrajectories(py::module_& m);
+void BindPipelines(py::module_& m);
 
 }  // namespace motid::python

@@ -12,4 +12,7 @@ PYBIND11_MODULE(_motid, m) {
   motid::python::BindDynamics(m);
   motid::python::BindRegressor(m);
   motid::python::BindTrajectories(m);
+#ifdef MOTID_PYTHON_PIPELINES
+  motid::python::BindPipelines(m);
+#endif
 }

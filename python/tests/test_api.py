@@ -3,6 +3,7 @@ module."""
 import ast
 import inspect
 import os
+import types
 
 import motid
 from motid import _motid
@@ -10,6 +11,10 @@ from motid import _motid
 
 def public(obj):
     return {n for n in dir(obj) if not n.startswith("_")}
+
+
+# What the package exports: the bindings and its pure-Python functions and classes.
+EXPORTED = {n for n in public(motid) if not isinstance(getattr(motid, n), types.ModuleType)}
 
 
 def stub_tree():
@@ -23,7 +28,8 @@ def test_version_is_the_project_version():
 
 def test_every_function_and_method_has_a_docstring():
     missing = []
-    for name in public(_motid) | {"load"}:
+    assert public(_motid) <= EXPORTED and {"load", "optimize", "Result"} <= EXPORTED
+    for name in EXPORTED:
         obj = getattr(motid, name)
         if inspect.isclass(obj):
             members = [(f"{name}.{m}", getattr(obj, m)) for m in public(obj)]
@@ -43,13 +49,12 @@ def test_stub_declares_exactly_the_module():
     declared = {node.name for node in tree.body if isinstance(node, (ast.FunctionDef, ast.ClassDef))}
     declared |= {t.id for node in tree.body if isinstance(node, ast.AnnAssign)
                  for t in [node.target]}
-    exported = {n for n in public(_motid) if not isinstance(getattr(_motid, n), type(ast))}
-    assert exported | {"load", "__version__"} <= declared | {"__version__"}
-    helpers = {"ArrayLike", "Array", "LinkArg"}
-    assert declared - exported - helpers == {"load", "__version__"}
+    helpers = {"ArrayLike", "Array", "LinkArg", "__version__"}
+    assert declared - helpers == EXPORTED
     classes = {node.name: node for node in tree.body if isinstance(node, ast.ClassDef)}
     for name, node in classes.items():
-        in_stub = {n.name for n in node.body if isinstance(n, ast.FunctionDef)} - {"__init__"}
+        in_stub = {n.name for n in node.body
+                   if isinstance(n, ast.FunctionDef) and not n.name.startswith("_")}
         cls = getattr(motid, name)
         own = {m for m in public(cls) if m in cls.__dict__}
         assert own == in_stub, name
