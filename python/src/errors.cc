@@ -4,13 +4,7 @@
 #include <exception>
 
 #include "bindings.h"
-// motid::Error lives in motid/core/error.h, with its two tiers, once libs/core exists.
-#if __has_include("motid/core/error.h")
 #include "motid/core/error.h"
-#define MOTID_PYTHON_ERROR_TIERS 1
-#else
-#include "motid/model/error.h"
-#endif
 
 namespace motid::python {
 
@@ -19,11 +13,7 @@ void BindErrors(py::module_&) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const Error& e) {
-#ifdef MOTID_PYTHON_ERROR_TIERS
       const bool bad_input = e.tier() == ErrorTier::kBadInput;
-#else
-      const bool bad_input = true;
-#endif
       PyErr_SetString(bad_input ? PyExc_ValueError : PyExc_RuntimeError, e.what());
     }
   });
