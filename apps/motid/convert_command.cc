@@ -1,6 +1,7 @@
 #include "convert_command.h"
 
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -10,6 +11,7 @@
 
 #include "motid/io/c3d.h"
 #include "motid/io/csv.h"
+#include "motid/io/force_plates.h"
 #include "motid/io/marker_file.h"
 #include "motid/io/opensim_table.h"
 #include "motid/io/trc.h"
@@ -21,8 +23,9 @@ namespace {
 constexpr std::string_view kName = "convert";
 
 struct ConvertArgs {
-  std::string in, out, units, angles;
-  CLI::Option *units_option = nullptr, *angles_option = nullptr;
+  std::string in, out, units, angles, forces;
+  double cop_threshold = 0.0;
+  CLI::Option *units_option = nullptr, *angles_option = nullptr, *forces_option = nullptr;
 };
 
 LengthUnit LengthUnitOrThrow(const std::string& text, const std::string& what) {
@@ -92,6 +95,35 @@ std::vector<std::string> AngularLabels(const TimeTable& t) {
   return out;
 }
 
+// The force plates of a C3D file in the layout of OpenSim's ground-reaction files: per plate
+// f<k>_1..3 (N), p<k>_1..3 and m<k>_1..3 in the C3D's own length unit unless --units says.
+int ConvertForces(const ConvertArgs& a, const std::string& out_ext,
+                  const std::optional<LengthUnit>& units) {
+  const ForcePlatePoint point = Config::EnumFromText<ForcePlatePoint>(
+      a.forces, "--forces", {{"origin", ForcePlatePoint::kOrigin}, {"cop", ForcePlatePoint::kCop}});
+  if (Extension(a.in) != ".c3d") throw Error(a.in + ": --forces reads the plates of a .c3d file");
+  if (out_ext != ".sto" && out_ext != ".mot" && out_ext != ".csv")
+    throw Error(a.out + ": force plates convert to sto, mot or csv, not '" + out_ext + "'");
+  if (!std::isfinite(a.cop_threshold) || a.cop_threshold < 0.0)
+    throw Error("--cop-threshold: must be a finite number >= 0 [N]");
+  const C3dData c3d = ReadC3d(a.in);
+  ForcePlateOptions fo;
+  fo.cop_threshold = a.cop_threshold;
+  const ForcePlateData plates = ComputeForcePlates(c3d, a.in, fo);
+  if (plates.plates.empty()) throw Error(a.in + ": the file has no force plates");
+  TimeTable t = TimeTableOfForcePlates(plates, {point, units.value_or(C3dPointUnit(c3d))});
+  t.name = "ground reactions";
+  t.in_degrees = false;
+  if (out_ext == ".csv") {
+    WriteCsv(a.out, t);
+  } else {
+    WriteOpenSimTable(a.out, t);
+  }
+  Progress(kName, "wrote " + std::to_string(plates.plates.size()) + " force plates x " +
+                      std::to_string(t.num_rows()) + " samples to " + a.out);
+  return kExitSuccess;
+}
+
 int Run(const ConvertArgs& a) {
   const std::string in_ext = Extension(a.in), out_ext = Extension(a.out);
   std::optional<LengthUnit> units;
@@ -101,6 +133,7 @@ int Run(const ConvertArgs& a) {
     angles = Config::EnumFromText<AngleUnit>(
         a.angles, "--angles", {{"deg", AngleUnit::kDegree}, {"rad", AngleUnit::kRadian}});
   }
+  if (*a.forces_option) return ConvertForces(a, out_ext, units);
   const bool markers_in = IsMarkerFile(a.in);
   const bool table_in = in_ext == ".mot" || in_ext == ".sto";
   if (!markers_in && !table_in && in_ext != ".csv")
@@ -162,6 +195,15 @@ SubcommandAction AddConvertCommand(CLI::App* command) {
                        "angles of table output: deg or rad (columns ending in _tx/_ty/_tz are "
                        "translations and stay in metres)")
           ->type_name("UNIT");
+  args->forces_option =
+      command
+          ->add_option("--forces", args->forces,
+                       "the C3D's force plates instead of its markers: force at the plate "
+                       "centre with its moment (origin) or at the centre of pressure with the "
+                       "free moment (cop), to STO, MOT or CSV")
+          ->type_name("origin|cop");
+  command->add_option("--cop-threshold", args->cop_threshold,
+                      "with --forces cop: no load where the normal force is at or below this [N]");
   command->footer(
       "By extension: C3D -> TRC or CSV, TRC <-> CSV (columns <marker>_x, _y, _z, units in a "
       "'# units=' comment), MOT/STO <-> CSV. Gaps stay missing (NaN). Output is written "

@@ -129,5 +129,73 @@ TEST_F(DynamicsAppTest, SynthesizedMotionWithoutLoads) {
   EXPECT_GT(s["residual_force_rms_n"][2].as<double>(), 300.0);
 }
 
+// `motid convert --forces`: walking5's plates in the layout of OpenSim's exports, in the C3D's
+// units (N, mm, N mm), against those exports.
+TEST_F(DynamicsAppTest, ConvertForcesMatchesOpenSimsExports) {
+  MOTID_SHARED_DATA_OR_SKIP(c3d, "data/mocap/opensim-c3d-walking5/walking5.c3d");
+  for (const char* point : {"origin", "cop"}) {
+    const std::string name =
+        std::string(point) == "cop" ? "std_cop_walking5_grfs.sto" : "std_walking5_grfs.sto";
+    MOTID_SHARED_DATA_OR_SKIP(reference, std::string("data/mocap/opensim-c3d-walking5/") + name);
+    const fs::path out = dir_ / (std::string(point) + ".sto");
+    const RunResult r = Run({"convert", c3d.string(), out.string(), "--forces", point});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const TimeTable ours = ReadOpenSimTable(out), ref = ReadOpenSimTable(reference);
+    ASSERT_EQ(ours.num_columns(), 18);
+    EXPECT_EQ(ours.labels[3], "p1_1");
+    double worst = 0.0;
+    for (int k = 0; k < ref.num_rows(); ++k) {
+      const Eigen::Index row = std::llround(ref.time[k] * 2000.0);
+      ASSERT_LT(row, ours.num_rows());
+      for (int c = 0; c < ref.num_columns(); ++c) {
+        const int col = ours.Find(ref.labels[static_cast<std::size_t>(c)]);
+        ASSERT_GE(col, 0);
+        const double want = ref.values(k, c);
+        worst =
+            std::max(worst, std::abs(ours.values(row, col) - want) / std::max(1.0, std::abs(want)));
+      }
+    }
+    EXPECT_LE(worst, 1e-6) << point;
+  }
+  ExpectBadInput(Run({"convert", c3d.string(), (dir_ / "x.sto").string(), "--forces", "centre"}),
+                 {"--forces", "centre", "origin, cop"});
+  ExpectBadInput(Run({"convert", c3d.string(), (dir_ / "x.trc").string(), "--forces", "cop"}),
+                 {"x.trc", "sto, mot or csv"});
+}
+
+// End to end without any OpenSim output: calibrate the bundled skeleton on walking5.c3d, then its
+// joint moments with the two plates, each assigned to the foot that stands on it.
+TEST_F(DynamicsAppTest, CalibrateThenDynamicsOnWalking5) {
+  MOTID_SHARED_DATA_OR_SKIP(c3d, "data/mocap/opensim-c3d-walking5/walking5.c3d");
+  const std::string root = testing::SourceDir();
+  const fs::path cal = dir_ / "cal";
+  const RunResult c = Run({"calibrate", root + "/data/examples/calibrate_walking5.yaml", "--out",
+                           cal.string(), "--no-video"});
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  // The frames where every marker group was seen (frames.csv): the single support on plate 1
+  // through the stance on plate 2.
+  const fs::path config = WriteConfig(
+      "walk5.yaml", "model: " + (cal / "model.urdf").string() +
+                        "\ncoordinates: " + (cal / "angles.mot").string() +
+                        "\ntime: [2.05, 2.85]\nforce_plates:\n  file: " + c3d.string() + "\n");
+  const fs::path out = dir_ / "dyn";
+  const RunResult d = Run({"dynamics", config.string(), "--out", out.string()});
+  ASSERT_EQ(d.exit_code, 0) << d.err;
+  const YAML::Node s = YAML::LoadFile((out / "summary.json").string());
+  ASSERT_EQ(s["plate_bodies"].size(), 2u);
+  EXPECT_EQ(s["plate_bodies"][0].as<std::string>(), "calcn_l");
+  EXPECT_EQ(s["plate_bodies"][1].as<std::string>(), "calcn_r");
+  // The plates carry the body: the vertical residual is a fraction of the weight (about 740 N
+  // for the generic masses of the skeleton; the subject is lighter).
+  EXPECT_LT(s["residual_force_rms_n"][2].as<double>(), 0.35 * 740.0);
+  std::cout << "walking5 residual force RMS [N] " << s["residual_force_rms_n"][0].as<double>()
+            << " " << s["residual_force_rms_n"][1].as<double>() << " "
+            << s["residual_force_rms_n"][2].as<double>() << ", moment RMS [N m] "
+            << s["residual_moment_rms_nm"][0].as<double>() << " "
+            << s["residual_moment_rms_nm"][1].as<double>() << " "
+            << s["residual_moment_rms_nm"][2].as<double>() << "\n";
+  EXPECT_TRUE(fs::exists(out / "moments.png"));
+}
+
 }  // namespace
 }  // namespace motid
