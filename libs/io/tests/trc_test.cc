@@ -281,7 +281,7 @@ TEST(Trc, WritesTheShortestTextThatReadsBackToTheSameMetres) {
   for (LengthUnit unit : {LengthUnit::kMillimetre, LengthUnit::kCentimetre, LengthUnit::kMetre}) {
     SCOPED_TRACE(ToString(unit));
     std::ostringstream out;
-    WriteTrc(out, m, "back.trc", {.units = unit});
+    WriteTrc(out, m, "back.trc", {.units = unit, .significant_digits = 0});
     const std::string text = out.str();
     std::istringstream in(text);
     const MarkerTrajectories r = ReadTrc(in, "back.trc");

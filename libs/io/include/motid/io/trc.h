@@ -49,12 +49,12 @@ MarkerTrajectories ReadTrc(std::istream& in, std::string_view name, TrcHeader* h
 /// Choices for WriteTrc().
 struct TrcWriteOptions {
   LengthUnit units = LengthUnit::kMillimetre;  ///< units of the written coordinates
-  /// Digits of coordinates (in `units`), 1 - 17; 0 (default): the shortest text that ReadTrc
+  /// Digits of coordinates (in `units`), 1 - 17 (default 12); 0: the shortest text that ReadTrc
   /// converts back to the same metres, so a file read and written again in its own units keeps
   /// its text. After a change of units, where that would take 16 or 17 digits, the shortest
   /// text that reads back within 1 ulp (the conversion's own rounding): 639.60638 mm becomes
   /// 63.960638 cm, not 63.96063799999999.
-  int significant_digits = 0;
+  int significant_digits = 12;
   bool missing_as_empty = false;  ///< write missing samples as empty cells, not NaN
   std::optional<double> camera_rate = std::nullopt;     ///< [Hz]; default: markers.rate
   std::optional<double> orig_data_rate = std::nullopt;  ///< [Hz]; default: markers.rate
