@@ -43,7 +43,10 @@ std::string FormatDigits(double x, int digits) {
 
 std::string FormatQuantity(double x, int digits, std::string_view unit) {
   std::string s = FormatDigits(x, digits);
-  if (!unit.empty()) s += " " + std::string(unit);
+  if (!unit.empty()) {
+    s += ' ';
+    s += unit;
+  }
   return s;
 }
 
