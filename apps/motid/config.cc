@@ -32,14 +32,6 @@ bool ParseInteger(std::string_view text, Int lo, Int hi, Int* value) {
   return true;
 }
 
-std::string ReadText(const fs::path& path, const std::string& what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path.string() + ": cannot read " + what + ": " + std::strerror(errno));
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // The URDF reader needs a positive definite inertia tensor; a point mass (all three diagonal
 // entries zero) gets 1e-9 kg m^2 on the diagonal, far below any torque it could cause.
 std::string PointMassInertias(std::string xml) {
@@ -75,6 +67,14 @@ std::string WithoutInertials(std::string xml) {
 bool IsUrdf(std::string_view spec) { return spec.size() > 5 && spec.ends_with(".urdf"); }
 
 }  // namespace
+
+std::string ReadTextFile(const fs::path& path, const std::string& what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path.string() + ": cannot read " + what + ": " + std::strerror(errno));
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
 
 // ---- models ----
 
@@ -115,7 +115,7 @@ Model LoadModel(const std::string& spec, const std::string& what, const ModelLoa
     UrdfOptions urdf;
     urdf.read_geometry = options.read_geometry;
     if (options.read_inertials && !options.zero_inertia_as_point_mass) return ReadUrdf(spec, urdf);
-    std::string xml = ReadText(spec, "the URDF");
+    std::string xml = ReadTextFile(spec, "the URDF");
     if (!options.read_inertials) xml = WithoutInertials(std::move(xml));
     if (options.zero_inertia_as_point_mass) xml = PointMassInertias(std::move(xml));
     return ParseUrdf(xml, spec, urdf);

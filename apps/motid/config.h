@@ -38,6 +38,9 @@ Model MakeBuiltinModel(std::string_view spec, std::string_view what);
 Model LoadModel(const std::string& spec, const std::string& what,
                 const ModelLoadOptions& options = {});
 
+/// The whole of a file; motid::Error "<path>: cannot read <what>: <cause>" if it cannot be read.
+std::string ReadTextFile(const std::filesystem::path& path, const std::string& what);
+
 /// A file named in a config: relative paths are relative to `root`, except that "../shared/..."
 /// is taken from $MOTID_SHARED when that is set. The result is lexically normal.
 std::filesystem::path ResolveConfigPath(const std::string& text, const std::filesystem::path& root);

@@ -35,14 +35,6 @@ constexpr std::string_view kName = "identify";
 
 // ---- reading the logs ----
 
-std::string ReadText(const fs::path& path, const std::string& what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path.string() + ": cannot read " + what + ": " + std::strerror(errno));
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 bool ParseCell(const std::string& cell, double* value) {
   const char* begin = cell.c_str();
   char* end = nullptr;
@@ -70,7 +62,7 @@ std::vector<std::string> SplitCells(const std::string& line) {
 /// A table of numbers with `columns` columns and an optional header row (a first line that is
 /// not all numbers). Non-finite cells are errors naming the file, line and column.
 MatrixX ReadNumberTable(const fs::path& path, int columns, const std::string& what) {
-  std::istringstream in(ReadText(path, what));
+  std::istringstream in(ReadTextFile(path, what));
   std::vector<double> values;
   int line_number = 0, rows = 0;
   bool first = true;

@@ -25,18 +25,10 @@
 #include "motid/model/urdf.h"
 #include "simulated_mocap.h"
 
-namespace motid {
+namespace motid::testing {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::AppTest;
-using testing::CountLines;
-using testing::CountLinesStartingWith;
-using testing::Join;
-using testing::ReadFile;
-using testing::RunResult;
-using testing::SampleState;
-using testing::ToVector;
 
 /// The bundled gait2354 skeleton walking on the spot: markers of the model at known poses, in
 /// a y-up lab as OpenSim's TRC files, with gaps, written as static.trc and walk.trc.
@@ -49,8 +41,8 @@ struct SimulatedMocap {
   int missing = 0;  ///< samples left out of walk.trc
 
   // Walking on the spot, faster than the example data of tools/synthesize_mocap; no noise.
-  static testing::GaitMotion Motion() {
-    testing::GaitMotion m;
+  static GaitMotion Motion() {
+    GaitMotion m;
     m.forward_speed = 0.6;
     m.pelvis_height = 0.93;
     m.frequency = 6.0;
@@ -63,13 +55,12 @@ struct SimulatedMocap {
   }
 
   void WriteTrial(const fs::path& path, int frames, double amplitude, bool gaps) {
-    testing::SimulatedTrialOptions options;
+    SimulatedTrialOptions options;
     options.frames = frames;
     options.amplitude = amplitude;
     options.gap_period = gaps ? 17 : 0;
     options.gap_marker_stride = 3;
-    WriteTrc(path,
-             testing::SimulateMarkerTrial(model, markers, Motion(), options, nullptr, &missing));
+    WriteTrc(path, SimulateMarkerTrial(model, markers, Motion(), options, nullptr, &missing));
   }
 
   std::string Config(const std::string& extra = "") const {
@@ -164,8 +155,7 @@ TEST_F(AppTest, CalibrateSubject01BeatsOpenSim) {
   const fs::path out = dir_ / "subject01";
   // The first 12 frames of 0.4-1.6 s, calibrated on the static trial and those frames.
   const RunResult r =
-      Run({"calibrate",
-           (fs::path(testing::SourceDir()) / "data/examples/calibrate_subject01.yaml").string(),
+      Run({"calibrate", (fs::path(SourceDir()) / "data/examples/calibrate_subject01.yaml").string(),
            "--out", out.string(), "--frames", "12", "--no-video"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const YAML::Node summary = YAML::LoadFile((out / "summary.json").string());
@@ -178,4 +168,4 @@ TEST_F(AppTest, CalibrateSubject01BeatsOpenSim) {
 }
 
 }  // namespace
-}  // namespace motid
+}  // namespace motid::testing

@@ -24,18 +24,10 @@
 #include "motid/model/builders.h"
 #include "motid/model/urdf.h"
 
-namespace motid {
+namespace motid::testing {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::AppTest;
-using testing::CountLines;
-using testing::CountLinesStartingWith;
-using testing::Join;
-using testing::ReadFile;
-using testing::RunResult;
-using testing::SampleState;
-using testing::ToVector;
 
 TEST_F(AppTest, HelpListsSubcommandsAndExitsZero) {
   const RunResult r = Run({"--help"});
@@ -236,4 +228,4 @@ TEST_F(AppTest, BadConfigFilesAreBadInput) {
 }
 
 }  // namespace
-}  // namespace motid
+}  // namespace motid::testing

@@ -24,18 +24,10 @@
 #include "motid/model/builders.h"
 #include "motid/model/urdf.h"
 
-namespace motid {
+namespace motid::testing {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::AppTest;
-using testing::CountLines;
-using testing::CountLinesStartingWith;
-using testing::Join;
-using testing::ReadFile;
-using testing::RunResult;
-using testing::SampleState;
-using testing::ToVector;
 
 constexpr const char* kExciteSerial3 = R"(model: serial3
 parameters:
@@ -122,4 +114,4 @@ TEST_F(AppTest, ExciteBadInputNamesTheKey) {
 }
 
 }  // namespace
-}  // namespace motid
+}  // namespace motid::testing

@@ -24,18 +24,10 @@
 #include "motid/model/builders.h"
 #include "motid/model/urdf.h"
 
-namespace motid {
+namespace motid::testing {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::AppTest;
-using testing::CountLines;
-using testing::CountLinesStartingWith;
-using testing::Join;
-using testing::ReadFile;
-using testing::RunResult;
-using testing::SampleState;
-using testing::ToVector;
 
 /// A logged run of a 3-joint arm with viscous and Coulomb friction, simulated by inverse dynamics
 /// with torque noise, written as arm.urdf and run.csv (time, q:, qd:, tau: columns).
@@ -222,9 +214,9 @@ TEST_F(AppTest, IdentifyWarnsOfPoorExcitationWithTheNumber) {
 TEST_F(AppTest, IdentifyTheStaubliTx40Run) {
   MOTID_SHARED_DATA_OR_SKIP(data, "data/ident/staubli_tx40_figaroh/curr_data.csv");
   const fs::path out = dir_ / "tx40";
-  const RunResult r = Run(
-      {"identify", (fs::path(testing::SourceDir()) / "data/examples/identify_tx40.yaml").string(),
-       "--out", out.string()});
+  const RunResult r =
+      Run({"identify", (fs::path(SourceDir()) / "data/examples/identify_tx40.yaml").string(),
+           "--out", out.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const YAML::Node report = YAML::LoadFile((out / "report.json").string());
   // 7.5 s at 5 kHz, 20 samples trimmed at each end, every 20th kept.
@@ -254,9 +246,9 @@ TEST_F(AppTest, IdentifyTheStaubliTx40Run) {
 TEST_F(AppTest, IdentifyTheFrankaPandaRun) {
   MOTID_SHARED_DATA_OR_SKIP(data, "data/ident/panda_gaz2019_GPL3/exciting_traj_torques.txt");
   const fs::path out = dir_ / "panda";
-  const RunResult r = Run(
-      {"identify", (fs::path(testing::SourceDir()) / "data/examples/identify_panda.yaml").string(),
-       "--out", out.string()});
+  const RunResult r =
+      Run({"identify", (fs::path(SourceDir()) / "data/examples/identify_panda.yaml").string(),
+           "--out", out.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const YAML::Node report = YAML::LoadFile((out / "report.json").string());
   // 43 dynamic coefficients and 21 friction parameters, as in the paper.
@@ -270,4 +262,4 @@ TEST_F(AppTest, IdentifyTheFrankaPandaRun) {
 }
 
 }  // namespace
-}  // namespace motid
+}  // namespace motid::testing

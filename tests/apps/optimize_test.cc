@@ -24,18 +24,10 @@
 #include "motid/model/builders.h"
 #include "motid/model/urdf.h"
 
-namespace motid {
+namespace motid::testing {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::AppTest;
-using testing::CountLines;
-using testing::CountLinesStartingWith;
-using testing::Join;
-using testing::ReadFile;
-using testing::RunResult;
-using testing::SampleState;
-using testing::ToVector;
 
 /// A small optimization: a 2-joint arm moves rest to rest so that joint1 passes 0.6 rad at
 /// t = 0.5 s, with a torque limit on joint1 reached by continuation and a tip-height bound.
@@ -145,4 +137,4 @@ TEST_F(AppTest, OptimizeBadConfigsNameTheKeyPath) {
 }
 
 }  // namespace
-}  // namespace motid
+}  // namespace motid::testing

@@ -24,18 +24,10 @@
 #include "motid/model/builders.h"
 #include "motid/model/urdf.h"
 
-namespace motid {
+namespace motid::testing {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::AppTest;
-using testing::CountLines;
-using testing::CountLinesStartingWith;
-using testing::Join;
-using testing::ReadFile;
-using testing::RunResult;
-using testing::SampleState;
-using testing::ToVector;
 
 /// A decoded 8-bit RGB or RGBA PNG (other kinds are rejected), decoded here without any image
 /// library so that the test does not trust the encoder it checks.
@@ -413,4 +405,4 @@ TEST_F(AppTest, RenderPlotsTableColumnsOverTime) {
 }
 
 }  // namespace
-}  // namespace motid
+}  // namespace motid::testing
