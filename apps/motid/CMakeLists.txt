@@ -18,6 +18,7 @@ add_library(motid_app STATIC
   optimize_config.cc
   render_command.cc
   identify_command.cc
+  excite_config.cc
   calibrate_config.cc
   calibrate_command.cc
   excite_command.cc)

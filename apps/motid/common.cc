@@ -83,12 +83,4 @@ void PrepareOutputDirectory(const std::filesystem::path& dir, std::string_view w
   if (ec) throw std::runtime_error("cannot create folder '" + dir.string() + "': " + ec.message());
 }
 
-std::string FormatShortest(double x) {
-  if (std::isnan(x)) return "nan";
-  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
-  char buffer[64];
-  const auto [ptr, ec] = std::to_chars(buffer, buffer + sizeof(buffer), x);
-  return std::string(buffer, ec == std::errc() ? ptr : buffer);
-}
-
 }  // namespace motid::app

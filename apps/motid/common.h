@@ -13,6 +13,7 @@
 #include "config.h"
 #include "motid/core/atomic_file.h"
 #include "motid/core/error.h"
+#include "motid/core/format.h"
 #include "motid/model/model.h"
 #include "motid/spatial/types.h"
 
@@ -70,8 +71,5 @@ void CheckSize(const VectorX& values, int expected, std::string_view what, std::
 
 /// Creates `dir` (and its parents) if needed. Throws motid::Error if it exists as a non-directory.
 void PrepareOutputDirectory(const std::filesystem::path& dir, std::string_view what);
-
-/// Shortest decimal text that reads back as exactly `x` ("nan", "inf" for non-finite values).
-std::string FormatShortest(double x);
 
 }  // namespace motid::app

@@ -1,0 +1,35 @@
+// The keys of `motid excite` (docs/excitation.md): the request read from the config and the
+// command line.
+#pragma once
+
+#include <string>
+
+#include "common.h"
+#include "motid/excite/design_excitation.h"
+#include "motid/model/model.h"
+
+namespace motid::app {
+
+struct ExciteArgs {
+  CommonOptions common;
+  int max_iterations = -1;
+  int starts = -1;
+  long long seed = -1;
+  int threads = -1;
+};
+
+/// A validated `motid excite` request: the limits are the URDF's, then the config's, narrowed by
+/// the position margin.
+struct ExciteRequest {
+  std::string config_path;
+  std::string model_spec;
+  Model model;
+  double position_margin = 0.0;
+  DesignExcitationOptions options;
+  std::string out_dir;
+};
+
+/// Reads and checks the config named by `args` (motid::Error naming file, line and key path).
+ExciteRequest ReadExciteRequest(const ExciteArgs& args);
+
+}  // namespace motid::app
