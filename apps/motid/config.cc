@@ -68,14 +68,6 @@ bool IsUrdf(std::string_view spec) { return spec.size() > 5 && spec.ends_with(".
 
 }  // namespace
 
-std::string ReadTextFile(const fs::path& path, const std::string& what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path.string() + ": cannot read " + what + ": " + std::strerror(errno));
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // ---- models ----
 
 Model MakeBuiltinModel(std::string_view spec, std::string_view what) {

@@ -14,6 +14,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "motid/core/error.h"
+#include "motid/core/text_file.h"
 #include "motid/model/model.h"
 #include "motid/spatial/types.h"
 
@@ -37,9 +38,6 @@ Model MakeBuiltinModel(std::string_view spec, std::string_view what);
 /// built-in model (MakeBuiltinModel). Errors are prefixed with `what` (the option or key).
 Model LoadModel(const std::string& spec, const std::string& what,
                 const ModelLoadOptions& options = {});
-
-/// The whole of a file; motid::Error "<path>: cannot read <what>: <cause>" if it cannot be read.
-std::string ReadTextFile(const std::filesystem::path& path, const std::string& what);
 
 /// A file named in a config: relative paths are relative to `root`, except that "../shared/..."
 /// is taken from $MOTID_SHARED when that is set. The result is lexically normal.

@@ -10,6 +10,7 @@
 
 #include "common.h"
 #include "motid/ident/identify_from_logs.h"
+#include "motid/ident/joint_log_files.h"
 #include "motid/ident/regressor.h"
 #include "motid/model/model.h"
 #include "motid/spatial/types.h"
@@ -17,16 +18,7 @@
 namespace motid::app {
 
 /// Where the samples of one run come from.
-struct IdentifyData {
-  enum class Layout {
-    kCsv,      ///< one CSV file: time, q:<joint>, qd:<joint> (optional), tau:<joint> columns
-    kTables,   ///< one file per quantity, one column per joint, optional header row
-    kStacked,  ///< one file per quantity, one number per line, sample-major (nv per sample)
-  };
-  Layout layout = Layout::kCsv;
-  std::filesystem::path csv, q, qd, tau, time;  ///< empty: absent
-  double rate_hz = 0.0;                         ///< sampling rate when there is no time
-};
+using IdentifyData = JointLogFiles;
 
 /// A validated `motid identify` request.
 struct IdentifyRequest {

@@ -1,9 +1,9 @@
 find_package(Ceres REQUIRED)
 motid_add_library(ident
   SOURCES src/regressor.cc src/base_parameters.cc src/estimation.cc src/consistent.cc
-          src/floating_base.cc src/identify_from_logs.cc src/signal.cc
+          src/floating_base.cc src/identify_from_logs.cc src/joint_log_files.cc src/signal.cc
   PUBLIC_DEPS motid::cmtm
-  PRIVATE_DEPS Ceres::ceres)
+  PRIVATE_DEPS Ceres::ceres motid::io)
 
 if(MOTID_BUILD_TESTS)
   motid_add_test(ident_test
