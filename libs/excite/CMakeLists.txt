@@ -6,6 +6,6 @@ motid_add_library(excite
   PRIVATE_DEPS Ceres::ceres TBB::tbb)
 
 if(MOTID_BUILD_TESTS)
-  motid_add_test(excite_test SOURCES tests/criterion_test.cc tests/design_test.cc
+  motid_add_test(excite_test SOURCES tests/criterion_test.cc tests/design_test.cc tests/design_excitation_test.cc
     DEPS motid::excite motid::test_support)
 endif()
