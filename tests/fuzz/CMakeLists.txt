@@ -34,13 +34,14 @@ find_package(yaml-cpp REQUIRED)
 
 get_filename_component(motid_root "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
 set(io_dir "${motid_root}/libs/io")
-file(GLOB io_sources CONFIGURE_DEPENDS "${io_dir}/src/*.cc")
+file(GLOB io_sources CONFIGURE_DEPENDS "${io_dir}/src/*.cc" "${motid_root}/libs/core/src/*.cc")
 
 set(sanitizers address,undefined)
 add_library(motid_io_fuzz STATIC ${io_sources})
-# io needs only headers from model (motid/core/error.h) and spatial (motid/spatial/types.h).
+# io needs core (motid/core/error.h, the atomic writer) and the headers of spatial
+# (motid/spatial/types.h).
 target_include_directories(motid_io_fuzz PUBLIC "${io_dir}/include"
-  "${motid_root}/libs/model/include" "${motid_root}/libs/spatial/include"
+  "${motid_root}/libs/core/include" "${motid_root}/libs/spatial/include"
   PRIVATE "${io_dir}/src")
 target_link_libraries(motid_io_fuzz PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
 target_compile_options(motid_io_fuzz PRIVATE -fsanitize=fuzzer-no-link,${sanitizers}
