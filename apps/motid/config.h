@@ -14,6 +14,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "motid/core/error.h"
+#include "motid/core/text_file.h"
 #include "motid/model/model.h"
 #include "motid/spatial/types.h"
 
