@@ -52,6 +52,22 @@ std::vector<double> Column(const Eigen::Ref<const MatrixX>& m, int c) {
   return std::vector<double>(m.col(c).data(), m.col(c).data() + m.rows());
 }
 
+PlotSeries Series(std::string label, const std::vector<double>& x, std::vector<double> y) {
+  PlotSeries s;
+  s.label = std::move(label);
+  s.x = x;
+  s.y = std::move(y);
+  return s;
+}
+
+PlotOptions Options(std::string title, std::string y_label) {
+  PlotOptions o;
+  o.title = std::move(title);
+  o.x_label = "time [s]";
+  o.y_label = std::move(y_label);
+  return o;
+}
+
 void WriteOutputs(const fs::path& out, const DynamicsConfig& config, const DynamicsReport& report,
                   double wall_time) {
   const TrialDynamicsResult& r = report.result;
@@ -74,11 +90,8 @@ void WriteOutputs(const fs::path& out, const DynamicsConfig& config, const Dynam
   std::vector<PlotPanel> panels;
   for (std::size_t c = 0; c < labels.size(); ++c) {
     PlotPanel p;
-    p.series.push_back(
-        {.label = "", .x = t, .y = Column(r.generalized_forces, static_cast<int>(c))});
-    p.options.title = r.coordinate_names[c];
-    p.options.x_label = "time [s]";
-    p.options.y_label = r.rotational[c] ? "moment [N m]" : "force [N]";
+    p.series.push_back(Series("", t, Column(r.generalized_forces, static_cast<int>(c))));
+    p.options = Options(r.coordinate_names[c], r.rotational[c] ? "moment [N m]" : "force [N]");
     p.options.width = 420;
     p.options.height = 280;
     p.options.legend = LegendPosition::kNone;
@@ -90,14 +103,12 @@ void WriteOutputs(const fs::path& out, const DynamicsConfig& config, const Dynam
   const char* axes[3] = {"x", "y", "z"};
   for (int k = 0; k < 3; ++k) {
     residual_panels[0].series.push_back(
-        {.label = std::string("F") + axes[k], .x = t, .y = Column(r.residual_force, k)});
+        Series(std::string("F").append(axes[k]), t, Column(r.residual_force, k)));
     residual_panels[1].series.push_back(
-        {.label = std::string("M") + axes[k], .x = t, .y = Column(r.residual_moment, k)});
+        Series(std::string("M").append(axes[k]), t, Column(r.residual_moment, k)));
   }
-  residual_panels[0].options = {
-      .title = "Residual force at the root", .x_label = "time [s]", .y_label = "force [N]"};
-  residual_panels[1].options = {
-      .title = "Residual moment at the root", .x_label = "time [s]", .y_label = "moment [N m]"};
+  residual_panels[0].options = Options("Residual force at the root", "force [N]");
+  residual_panels[1].options = Options("Residual moment at the root", "moment [N m]");
   WritePlotGrid((out / "residuals.png").string(), residual_panels, 2,
                 "Root residuals (world axes)");
 

@@ -20,7 +20,7 @@ C3dData MakeData(int points, int frames) {
   C3dData d;
   MarkerTrajectories& m = d.markers;
   m.rate = 100.0;
-  for (int j = 0; j < points; ++j) m.labels.push_back("M" + std::to_string(j));
+  for (int j = 0; j < points; ++j) m.labels.push_back(std::string("M").append(std::to_string(j)));
   m.time.resize(frames);
   m.frame_numbers.resize(frames);
   m.positions.resize(frames, 3 * points);
