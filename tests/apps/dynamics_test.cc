@@ -89,12 +89,12 @@ TEST_F(DynamicsAppTest, TheExampleConfigMatchesTheSetup) {
 
 TEST_F(DynamicsAppTest, BadInputIsNamedAndWritesNothing) {
   const fs::path out = dir_ / "out";
-  ExpectBadInput(
-      Run({"dynamics", WriteConfig("a.yaml", "model: x.osim\n").string(), "--out", out.string()}),
-      {"a.yaml", "coordinates"});
+  const fs::path model = fs::path(testing::SourceDir()) / "data/models/gait2354.urdf";
+  ExpectBadInput(Run({"dynamics", WriteConfig("a.yaml", "model: " + model.string() + "\n").string(),
+                      "--out", out.string()}),
+                 {"a.yaml", "coordinates"});
   ExpectBadInput(Run({"dynamics", WriteConfig("b.yaml", "modle: x.osim\n").string()}),
                  {"b.yaml", "modle"});
-  const fs::path model = fs::path(testing::SourceDir()) / "data/models/gait2354.urdf";
   ExpectBadInput(Run({"dynamics", WriteConfig("c.yaml", "model: " + model.string() +
                                                             "\ncoordinates: missing.mot\n")
                                       .string()}),
