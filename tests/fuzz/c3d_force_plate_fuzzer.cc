@@ -10,8 +10,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "motid/io/c3d.h"
 #include "motid/core/error.h"
+#include "motid/io/c3d.h"
 
 namespace {
 
@@ -73,7 +73,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (records.empty()) return 0;
   // Patches: (record, offset inside it, byte).
   while (in.remaining_bytes() >= 3) {
-    const auto& [begin, end] = records[in.ConsumeIntegralInRange<std::size_t>(0, records.size() - 1)];
+    const auto& [begin, end] =
+        records[in.ConsumeIntegralInRange<std::size_t>(0, records.size() - 1)];
     const std::size_t at = begin + in.ConsumeIntegralInRange<std::size_t>(0, end - begin - 1);
     const std::uint8_t value = in.ConsumeIntegral<std::uint8_t>();
     if (at < bytes.size()) bytes[at] = value;

@@ -219,7 +219,8 @@ void ForwardPass(const Model& model, const double* q, const double* qd, const do
       if (type == JointType::kCoupled) {
         SetCoupledJointMotion(model, i, q, qd, qdd, data);
       } else {
-        if (type != JointType::kFree) JointVelocity(model, i, q + iv, qd + iv, qdd + iv, psi, psidot);
+        if (type != JointType::kFree)
+          JointVelocity(model, i, q + iv, qd + iv, qdd + iv, psi, psidot);
         data->v_rel[i] = ApplyK(model, i, psi);
         data->vdot_rel[i] = ApplyK(model, i, psidot);
       }

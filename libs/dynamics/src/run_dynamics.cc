@@ -5,13 +5,13 @@
 #include <cmath>
 
 #include "motid/cmtm/kinematics.h"
+#include "motid/core/error.h"
 #include "motid/dynamics/external_loads.h"
 #include "motid/dynamics/plate_loads.h"
 #include "motid/io/c3d.h"
 #include "motid/io/csv.h"
 #include "motid/io/force_plates.h"
 #include "motid/io/opensim_table.h"
-#include "motid/core/error.h"
 #include "motid/model/model_file.h"
 
 namespace motid {

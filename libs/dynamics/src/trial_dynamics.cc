@@ -4,9 +4,9 @@
 
 #include "motid/cmtm/external_wrenches.h"
 #include "motid/cmtm/kinematics.h"
+#include "motid/core/error.h"
 #include "motid/ident/coordinate_filter.h"
 #include "motid/io/units.h"
-#include "motid/core/error.h"
 
 namespace motid {
 

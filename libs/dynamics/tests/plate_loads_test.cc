@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "motid/cmtm/kinematics.h"
-#include "motid/model/builders.h"
 #include "motid/core/error.h"
+#include "motid/model/builders.h"
 
 namespace motid {
 namespace {

@@ -6,8 +6,8 @@
 
 #include "motid/cmtm/external_wrenches.h"
 #include "motid/cmtm/kinematics.h"
-#include "motid/model/builders.h"
 #include "motid/core/error.h"
+#include "motid/model/builders.h"
 
 namespace motid {
 namespace {

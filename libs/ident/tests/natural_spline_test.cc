@@ -5,8 +5,8 @@
 #include <cmath>
 #include <random>
 
-#include "motid/ident/coordinate_filter.h"
 #include "motid/core/error.h"
+#include "motid/ident/coordinate_filter.h"
 
 namespace motid {
 namespace {

@@ -8,8 +8,8 @@
 #include <sstream>
 
 #include "motid/core/atomic_file.h"
-#include "motid/io/csv.h"
 #include "motid/core/error.h"
+#include "motid/io/csv.h"
 #include "text_util.h"
 
 namespace motid {

@@ -18,9 +18,9 @@
 
 #include "motid/cmtm/inverse_dynamics.h"
 #include "motid/cmtm/kinematics.h"
+#include "motid/core/error.h"
 #include "motid/io/opensim_table.h"
 #include "motid/model/builders.h"
-#include "motid/core/error.h"
 #include "motid/model/model_file.h"
 #include "motid/model/osim.h"
 #include "motid/spatial/so3.h"
