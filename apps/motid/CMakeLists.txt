@@ -9,7 +9,6 @@ configure_file(version.h.in "${CMAKE_CURRENT_BINARY_DIR}/generated/version.h" @O
 add_library(motid_app STATIC
   common.cc
   config.cc
-  json_writer.cc
   parameters_config.cc
   eval_command.cc
   jacobian_command.cc

@@ -20,13 +20,13 @@
 
 #include <CLI/CLI.hpp>
 
-#include "json_writer.h"
 #include "motid/calib/calibrate_subject.h"
 #include "motid/calib/calibration.h"
 #include "motid/calib/inverse_kinematics.h"
 #include "motid/calib/skeleton.h"
 #include "motid/cmtm/data.h"
 #include "motid/cmtm/kinematics.h"
+#include "motid/core/json_writer.h"
 #include "motid/io/c3d.h"
 #include "motid/io/csv.h"
 #include "motid/io/marker_file.h"

@@ -12,8 +12,8 @@
 #include <CLI/CLI.hpp>
 
 #include "dynamics_config.h"
-#include "json_writer.h"
 #include "motid/core/atomic_file.h"
+#include "motid/core/json_writer.h"
 #include "motid/io/opensim_table.h"
 #include "motid/viz/plot.h"
 

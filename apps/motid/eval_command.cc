@@ -12,10 +12,10 @@
 
 #include <CLI/CLI.hpp>
 
-#include "json_writer.h"
 #include "motid/cmtm/data.h"
 #include "motid/cmtm/inverse_dynamics.h"
 #include "motid/cmtm/kinematics.h"
+#include "motid/core/json_writer.h"
 #include "motid/spatial/so3.h"
 #include "version.h"
 

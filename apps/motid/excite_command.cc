@@ -13,9 +13,9 @@
 #include <CLI/CLI.hpp>
 
 #include "excite_config.h"
-#include "json_writer.h"
 #include "motid/bspline/bspline_trajectory.h"
 #include "motid/bspline/fourier_trajectory.h"
+#include "motid/core/json_writer.h"
 #include "motid/excite/design_excitation.h"
 #include "motid/io/csv.h"
 #include "motid/model/coordinate_names.h"

@@ -15,7 +15,7 @@
 #include <CLI/CLI.hpp>
 #include <Eigen/LU>
 
-#include "json_writer.h"
+#include "motid/core/json_writer.h"
 #include "motid/ident/base_parameters.h"
 #include "motid/ident/consistent.h"
 #include "motid/ident/estimation.h"

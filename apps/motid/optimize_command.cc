@@ -15,11 +15,11 @@
 
 #include <CLI/CLI.hpp>
 
-#include "json_writer.h"
 #include "motid/bspline/bspline_trajectory.h"
 #include "motid/bspline/trajectory_grid.h"
 #include "motid/cmtm/data.h"
 #include "motid/cmtm/kinematics.h"
+#include "motid/core/json_writer.h"
 #include "motid/io/csv.h"
 #include "motid/motion/continuation.h"
 #include "motid/spatial/so3.h"

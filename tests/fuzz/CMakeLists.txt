@@ -57,10 +57,10 @@ find_package(assimp REQUIRED)
 find_path(MOTID_TINYXML_INCLUDE_DIR tinyxml.h REQUIRED)
 find_library(MOTID_TINYXML_LIBRARY tinyxml REQUIRED)
 file(GLOB model_sources CONFIGURE_DEPENDS "${motid_root}/libs/model/src/*.cc"
-  "${motid_root}/libs/spatial/src/*.cc")
+  "${motid_root}/libs/spatial/src/*.cc" "${motid_root}/libs/core/src/*.cc")
 add_library(motid_model_fuzz STATIC ${model_sources})
 target_include_directories(motid_model_fuzz PUBLIC "${motid_root}/libs/model/include"
-  "${motid_root}/libs/spatial/include" PRIVATE "${motid_root}/libs/model/src")
+  "${motid_root}/libs/spatial/include" "${motid_root}/libs/core/include" PRIVATE "${motid_root}/libs/model/src")
 target_include_directories(motid_model_fuzz SYSTEM PRIVATE ${MOTID_TINYXML_INCLUDE_DIR})
 target_link_libraries(motid_model_fuzz PUBLIC Eigen3::Eigen PRIVATE urdfdom::urdfdom_model
   urdfdom_headers::urdfdom_headers console_bridge::console_bridge assimp::assimp

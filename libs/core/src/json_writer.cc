@@ -1,12 +1,12 @@
-#include "json_writer.h"
+#include "motid/core/json_writer.h"
 
 #include <cassert>
 #include <cmath>
 #include <cstdio>
 
-#include "common.h"
+#include "motid/core/format.h"
 
-namespace motid::app {
+namespace motid {
 
 void JsonWriter::NewLine(std::size_t depth) {
   *out_ << '\n';
@@ -149,4 +149,4 @@ void JsonWriter::Matrix(const Eigen::Ref<const Eigen::MatrixXd>& values) {
   *out_ << ']';
 }
 
-}  // namespace motid::app
+}  // namespace motid

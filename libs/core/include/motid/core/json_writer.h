@@ -7,7 +7,7 @@
 
 #include <Eigen/Core>
 
-namespace motid::app {
+namespace motid {
 
 /// Writes indented JSON to a stream: one member or element per line, except that number arrays
 /// (NumberArray, Matrix) stay on one line. Numbers use the shortest text that reads back exactly;
@@ -69,4 +69,4 @@ class JsonWriter {
   bool after_key_ = false;
 };
 
-}  // namespace motid::app
+}  // namespace motid
