@@ -21,6 +21,7 @@
 #include <CLI/CLI.hpp>
 
 #include "motid/calib/calibrate_subject.h"
+#include "motid/calib/calibrate_summary.h"
 #include "motid/calib/calibration.h"
 #include "motid/calib/inverse_kinematics.h"
 #include "motid/calib/skeleton.h"
@@ -47,7 +48,6 @@ namespace {
 
 namespace fs = std::filesystem;
 constexpr std::string_view kName = "calibrate";
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 MarkerTrial LoadTrial(const TrialSpec& spec, const Skeleton& skeleton,
@@ -62,46 +62,6 @@ MarkerTrial LoadTrial(const TrialSpec& spec, const Skeleton& skeleton,
 }
 
 // ---- results ----
-
-struct FrameStats {
-  double rms = kNaN, max = kNaN, lower_rms = kNaN, lower_max = kNaN;
-  int worst = -1, observed = 0;
-};
-
-FrameStats Stats(const Eigen::Ref<const VectorX>& errors, const std::vector<bool>& lower) {
-  FrameStats s;
-  double sq = 0.0, sq_lower = 0.0;
-  int n_lower = 0;
-  for (int m = 0; m < errors.size(); ++m) {
-    const double e = errors[m];
-    if (!std::isfinite(e)) continue;
-    ++s.observed;
-    sq += e * e;
-    if (s.worst < 0 || e > s.max) {
-      s.max = e;
-      s.worst = m;
-    }
-    if (lower[m]) {
-      ++n_lower;
-      sq_lower += e * e;
-      s.lower_max = std::isnan(s.lower_max) ? e : std::max(s.lower_max, e);
-    }
-  }
-  if (s.observed > 0) s.rms = std::sqrt(sq / s.observed);
-  if (n_lower > 0) s.lower_rms = std::sqrt(sq_lower / n_lower);
-  return s;
-}
-
-double Mean(const std::vector<double>& v) {
-  double sum = 0.0;
-  int n = 0;
-  for (double x : v)
-    if (std::isfinite(x)) {
-      sum += x;
-      ++n;
-    }
-  return n > 0 ? sum / n : kNaN;
-}
 
 std::string Cell(double x) { return std::isfinite(x) ? FormatShortest(x) : std::string(); }
 
@@ -166,25 +126,27 @@ void WriteVideo(const CalibrateRequest& r, const Model& model, const Skeleton& s
   Progress(kName, "wrote " + writer.Describe());
 }
 
-int Run(const CalibrateArgs& args) {
-  CalibrateRequest r = ReadCalibrateRequest(args);
-  if (!args.common.out_dir.empty()) PrepareOutputDirectory(args.common.out_dir, "--out");
-  const Skeleton skeleton(r.model, r.markers);
-  const int M = skeleton.num_markers();
+}  // namespace
 
-  // Trials.
+CalibrateOutcome RunCalibration(const CalibrateRequest& r, int max_frames,
+                                const std::function<void(const std::string&)>& progress) {
+  CalibrateOutcome o{Skeleton(r.model, r.markers), {}, {}, {}, {}};
+  const Skeleton& skeleton = o.skeleton;
+  const int M = skeleton.num_markers();
   std::optional<MarkerTrial> static_trial;
   if (r.static_trial) static_trial = LoadTrial(*r.static_trial, skeleton, r.marker_map, r.lab_up);
-  MarkerTrial motion = LoadTrial(r.motion, skeleton, r.marker_map, r.lab_up);
-  if (args.max_frames > 0 && motion.time.size() > args.max_frames) {
-    motion.time.conservativeResize(args.max_frames);
-    motion.measured.conservativeResize(args.max_frames, Eigen::NoChange);
+  MarkerTrial& motion = o.motion;
+  motion = LoadTrial(r.motion, skeleton, r.marker_map, r.lab_up);
+  if (max_frames > 0 && motion.time.size() > max_frames) {
+    motion.time.conservativeResize(max_frames);
+    motion.measured.conservativeResize(max_frames, Eigen::NoChange);
   }
-  Progress(kName, std::to_string(motion.time.size()) + " motion frames, " +
-                      std::to_string(motion.matched) + " of " + std::to_string(M) + " markers in " +
-                      r.motion.file.filename().string());
+  if (progress)
+    progress(std::to_string(motion.time.size()) + " motion frames, " +
+             std::to_string(motion.matched) + " of " + std::to_string(M) + " markers in " +
+             r.motion.file.filename().string());
 
-  CalibrateSubjectOptions options;
+  CalibrateSubjectOptions& options = o.options;
   options.tasks = r.tasks;
   options.parameters = r.parameters;
   options.marker_noise = r.marker_noise;
@@ -197,52 +159,45 @@ int Run(const CalibrateArgs& args) {
   }
   options.motion_frames = r.motion.calibration_frames;
   options.motion_weights = r.motion.weights;
-  options.progress = [](const std::string& line) { Progress(kName, line); };
-  const CalibrateSubjectResult result = CalibrateSubject(skeleton, static_trial, motion, options);
+  options.progress = progress;
+  o.result = CalibrateSubject(skeleton, static_trial, motion, options);
+  std::vector<bool> lower(M);
+  for (int m = 0; m < M; ++m) lower[m] = r.upper_body.count(r.markers.markers[m].name) == 0;
+  o.residuals = ComputeMarkerResiduals(o.result.ik, lower);
+  return o;
+}
+
+namespace {
+
+int Run(const CalibrateArgs& args) {
+  CalibrateRequest r = ReadCalibrateRequest(args);
+  if (!args.common.out_dir.empty()) PrepareOutputDirectory(args.common.out_dir, "--out");
+  const CalibrateOutcome o =
+      RunCalibration(r, args.max_frames, [](const std::string& line) { Progress(kName, line); });
+  const Skeleton& skeleton = o.skeleton;
+  const MarkerTrial& motion = o.motion;
+  const int M = skeleton.num_markers();
+  const CalibrateSubjectResult& result = o.result;
   const SkeletonGeometry& geometry = result.geometry;
-  const CalibrationResult& calibration = result.calibration;
-  const bool calibrate = result.calibrated;
   const IkResult& ik = result.ik;
   const double calibration_time = result.calibration_seconds, ik_time = result.ik_seconds;
-  const VectorX& motion_weights = options.motion_weights;
+  const VectorX& motion_weights = o.options.motion_weights;
   const int F = static_cast<int>(motion.time.size());
   const double fps = F / std::max(ik_time, 1e-9);
 
   // Statistics.
-  std::vector<bool> lower(M);
-  for (int m = 0; m < M; ++m) lower[m] = r.upper_body.count(r.markers.markers[m].name) == 0;
-  std::vector<FrameStats> stats(F);
-  std::vector<double> rms(F), max(F), lower_rms(F), lower_max(F);
-  int underdetermined_frames = 0;
-  for (int f = 0; f < F; ++f) {
-    stats[f] = Stats(ik.marker_error.row(f).transpose(), lower);
-    rms[f] = stats[f].rms;
-    max[f] = stats[f].max;
-    lower_rms[f] = stats[f].lower_rms;
-    lower_max[f] = stats[f].lower_max;
-    underdetermined_frames += !ik.underdetermined_bodies[f].empty();
-  }
-  std::vector<double> marker_rms(M, kNaN), marker_max(M, kNaN);
-  std::vector<int> marker_frames(M, 0);
-  for (int m = 0; m < M; ++m) {
-    double sq = 0.0;
-    for (int f = 0; f < F; ++f) {
-      const double e = ik.marker_error(f, m);
-      if (!std::isfinite(e)) continue;
-      sq += e * e;
-      ++marker_frames[m];
-      marker_max[m] = std::isnan(marker_max[m]) ? e : std::max(marker_max[m], e);
-    }
-    if (marker_frames[m] > 0) marker_rms[m] = std::sqrt(sq / marker_frames[m]);
-  }
+  const MarkerResiduals& res = o.residuals;
+  const std::vector<double>&rms = res.rms, &max = res.max, &lower_rms = res.lower_rms,
+        &lower_max = res.lower_max;
+  const int underdetermined_frames = res.underdetermined_frames;
   const Model calibrated_model = skeleton.ScaledModel(geometry);
   const MarkerSet calibrated_markers = skeleton.ScaledMarkers(geometry);
 
   std::ostringstream report;
   report << std::setprecision(4) << "motion frames " << F << ", mean frame RMS "
-         << 100.0 * Mean(rms) << " cm, mean frame max " << 100.0 * Mean(max)
-         << " cm, lower-body RMS " << 100.0 * Mean(lower_rms) << " cm, lower-body max "
-         << 100.0 * Mean(lower_max) << " cm\n"
+         << 100.0 * MeanOfFinite(rms) << " cm, mean frame max " << 100.0 * MeanOfFinite(max)
+         << " cm, lower-body RMS " << 100.0 * MeanOfFinite(lower_rms) << " cm, lower-body max "
+         << 100.0 * MeanOfFinite(lower_max) << " cm\n"
          << "calibration " << calibration_time << " s, IK " << ik_time << " s (" << fps
          << " frames/s, " << (r.ik.threads == 1 ? 1 : r.ik.threads) << " thread(s))\n";
   if (underdetermined_frames > 0)
@@ -279,8 +234,8 @@ int Run(const CalibrateArgs& args) {
       for (const std::string& b : ik.underdetermined_bodies[f])
         bodies += (bodies.empty() ? "" : " ") + b;
       s << FormatShortest(motion.time[f]) << "," << Cell(rms[f]) << "," << Cell(max[f]) << ","
-        << (stats[f].worst >= 0 ? r.markers.markers[stats[f].worst].name : "") << ","
-        << Cell(lower_rms[f]) << "," << Cell(lower_max[f]) << "," << stats[f].observed << ","
+        << (res.worst[f] >= 0 ? r.markers.markers[res.worst[f]].name : "") << ","
+        << Cell(lower_rms[f]) << "," << Cell(lower_max[f]) << "," << res.observed[f] << ","
         << FormatShortest(ik.cost[f]) << "," << ik.iterations[f] << "," << bodies << "\n";
     }
     WriteFileAtomically(out / "frames.csv", s.str());
@@ -298,61 +253,15 @@ int Run(const CalibrateArgs& args) {
     t << "marker,rms_m,max_m,frames\n";
     for (int m = 0; m < M; ++m)
       if (motion_weights[m] > 0.0)
-        t << r.markers.markers[m].name << "," << Cell(marker_rms[m]) << "," << Cell(marker_max[m])
-          << "," << marker_frames[m] << "\n";
+        t << r.markers.markers[m].name << "," << Cell(res.marker_rms[m]) << ","
+          << Cell(res.marker_max[m]) << "," << res.marker_frames[m] << "\n";
     WriteFileAtomically(out / "marker_summary.csv", t.str());
   }
   {
     std::ostringstream s;
     JsonWriter json(&s);
     json.BeginObject();
-    json.Member("frames", F);
-    json.Member("mean_frame_rms_m", Mean(rms));
-    json.Member("mean_frame_max_m", Mean(max));
-    json.Member("max_frame_rms_m", *std::max_element(rms.begin(), rms.end()));
-    json.Member("mean_lower_body_rms_m", Mean(lower_rms));
-    json.Member("mean_lower_body_max_m", Mean(lower_max));
-    json.Member("underdetermined_frames", underdetermined_frames);
-    {
-      // The frames in which every body is determined by its markers.
-      std::vector<double> complete_rms, complete_max;
-      for (int f = 0; f < F; ++f)
-        if (ik.underdetermined_bodies[f].empty()) {
-          complete_rms.push_back(rms[f]);
-          complete_max.push_back(max[f]);
-        }
-      json.Member("complete_frames", static_cast<int>(complete_rms.size()));
-      json.Member("mean_complete_frame_rms_m", Mean(complete_rms));
-      json.Member("mean_complete_frame_max_m", Mean(complete_max));
-    }
-    json.Member("calibration_frames", result.calibration_frames);
-    json.Member("calibration_parameters", static_cast<int>(r.parameters.size()));
-    json.Member("calibration_wall_time_s", calibration_time);
-    json.Member("calibration_iterations", calibrate ? calibration.iterations : 0);
-    json.Key("calibration_converged");
-    json.Bool(calibrate && calibration.converged);
-    json.Member("ik_wall_time_s", ik_time);
-    json.Member("ik_frames_per_second", fps);
-    json.Member("ik_threads", r.ik.threads);
-    json.Member("ik_mean_iterations", ik.iterations.cast<double>().mean());
-    json.Key("scale");
-    json.BeginObject();
-    for (int i = 0; i < skeleton.num_links(); ++i)
-      if (geometry.scale[i] != Vector3::Ones())
-        json.Member(r.model.link(i).name, geometry.scale[i]);
-    json.EndObject();
-    json.Key("markers");
-    json.BeginObject();
-    for (int m = 0; m < M; ++m) {
-      if (motion_weights[m] <= 0.0) continue;
-      json.Key(r.markers.markers[m].name);
-      json.BeginObject();
-      json.Member("rms_m", marker_rms[m]);
-      json.Member("max_m", marker_max[m]);
-      json.Member("frames", marker_frames[m]);
-      json.EndObject();
-    }
-    json.EndObject();
+    WriteCalibrateSummary(skeleton, o.options, result, res, &json);
     json.EndObject();
     s << "\n";
     WriteFileAtomically(out / "summary.json", s.str());

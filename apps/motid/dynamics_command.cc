@@ -14,6 +14,7 @@
 #include "dynamics_config.h"
 #include "motid/core/atomic_file.h"
 #include "motid/core/json_writer.h"
+#include "motid/dynamics/dynamics_summary.h"
 #include "motid/io/opensim_table.h"
 #include "motid/viz/plot.h"
 
@@ -29,13 +30,6 @@ struct DynamicsArgs {
   bool lowpass_given = false;
   std::string time;  // "T0,T1"
 };
-
-bool IsXml(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return std::tolower(c); });
-  return ext == ".xml";
-}
 
 TimeTable Table(const std::string& name, const VectorX& time,
                 const std::vector<std::string>& labels, const MatrixX& values) {
@@ -116,31 +110,7 @@ void WriteOutputs(const fs::path& out, const DynamicsConfig& config, const Dynam
   JsonWriter j(&s);
   j.BeginObject();
   j.Member("source", config.source);
-  j.Member("model", config.request.model.string());
-  j.Member("model_format", report.model_format);
-  j.Member("coordinates", config.request.coordinates.string());
-  j.Member("external_loads",
-           config.request.external_loads.empty()
-               ? (config.request.c3d.empty() ? std::string("none") : config.request.c3d.string())
-               : config.request.external_loads.string());
-  j.Key("plate_bodies");
-  j.BeginArray();
-  for (const std::string& b : report.plate_bodies) b.empty() ? j.Null() : j.String(b);
-  j.EndArray();
-  j.Member("lowpass_hz", config.request.trial.cutoff_hz);
-  j.Member("frames", static_cast<int>(r.time.size()));
-  j.Member("start_time_s", r.time.size() > 0 ? r.time[0] : 0.0);
-  j.Member("end_time_s", r.time.size() > 0 ? r.time[r.time.size() - 1] : 0.0);
-  j.Member("residual_force_rms_n", report.residual_force_rms);
-  j.Member("residual_moment_rms_nm", report.residual_moment_rms);
-  j.Member("residual_force_peak_n", report.residual_force_peak);
-  j.Member("residual_moment_peak_nm", report.residual_moment_peak);
-  j.Key("missing_coordinates");
-  j.BeginArray();
-  for (const std::string& m : r.missing_coordinates) j.String(m);
-  j.EndArray();
-  j.Member("wall_time_s", wall_time);
-  j.Member("frames_per_second", wall_time > 0 ? r.time.size() / wall_time : 0.0);
+  WriteDynamicsSummary(config.request, report, wall_time, &j);
   j.EndObject();
   s << '\n';
   WriteFileAtomically(out / "summary.json", s.str());
@@ -150,12 +120,7 @@ int Run(const DynamicsArgs& args) {
   const auto start = std::chrono::steady_clock::now();
   if (args.common.config_path.empty())
     throw Error("a config is required: motid dynamics CONFIG.yaml|SETUP.xml [--out DIR]");
-  DynamicsConfig config;
-  if (IsXml(args.common.config_path)) {
-    config = ReadDynamicsSetup(args.common.config_path);
-  } else {
-    config = ReadDynamicsConfig(Config::Load(args.common.config_path));
-  }
+  DynamicsConfig config = ReadDynamicsFile(args.common.config_path);
   if (args.lowpass_given) {
     if (!std::isfinite(args.lowpass_hz)) throw Error("--lowpass-hz must be a finite number");
     config.request.trial.cutoff_hz = args.lowpass_hz;

@@ -1,8 +1,23 @@
 #include "dynamics_config.h"
 
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+
 #include "motid/dynamics/inverse_dynamics_setup.h"
 
 namespace motid::app {
+
+namespace {
+
+bool IsXml(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  return ext == ".xml";
+}
+
+}  // namespace
 
 DynamicsConfig ReadDynamicsConfig(const Config& in) {
   const YAML::Node& root = in.root();
@@ -56,6 +71,10 @@ DynamicsConfig ReadDynamicsSetup(const std::string& path) {
   std::string why;
   if (!c.request.IsValid(&why)) throw Error(path + ": " + why);
   return c;
+}
+
+DynamicsConfig ReadDynamicsFile(const std::string& path) {
+  return IsXml(path) ? ReadDynamicsSetup(path) : ReadDynamicsConfig(Config::Load(path));
 }
 
 }  // namespace motid::app

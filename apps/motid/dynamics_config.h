@@ -33,4 +33,7 @@ DynamicsConfig ReadDynamicsConfig(const Config& config);
 /// The same from an OpenSim inverse-dynamics setup file (paths relative to it).
 DynamicsConfig ReadDynamicsSetup(const std::string& path);
 
+/// Either of the two by the file's extension: .xml a setup file, else a YAML config.
+DynamicsConfig ReadDynamicsFile(const std::string& path);
+
 }  // namespace motid::app

@@ -19,6 +19,7 @@
 #include "motid/ident/base_parameters.h"
 #include "motid/ident/consistent.h"
 #include "motid/ident/estimation.h"
+#include "motid/ident/identify_summary.h"
 #include "motid/ident/signal.h"
 #include "motid/io/csv.h"
 #include "motid/model/coordinate_names.h"
@@ -76,10 +77,7 @@ void WriteTorquePlot(const fs::path& path, const std::string& title, const Proce
 
 }  // namespace
 
-int RunIdentify(const IdentifyRequest& request, std::ostream& out) {
-  const Model& model = request.model;
-  const int nv = model.nv();
-  const std::vector<std::string> joints = CoordinateNames(model);
+IdentifyFromLogsOptions IdentifyOptions(const IdentifyRequest& request) {
   IdentifyFromLogsOptions options;
   options.transmission = request.transmission;
   options.processing = request.processing;
@@ -88,28 +86,40 @@ int RunIdentify(const IdentifyRequest& request, std::ostream& out) {
   options.prior_weight = request.prior_weight;
   options.condition_warning = request.condition_warning;
   options.validation_fraction = request.validation_fraction;
+  return options;
+}
+
+IdentifyFromLogsResult Identify(const IdentifyRequest& request,
+                                const std::function<void(const std::string&)>& progress) {
+  const Model& model = request.model;
+  IdentifyFromLogsOptions options = IdentifyOptions(request);
   const std::string model_line = "model " + request.model_path.string() + " (" +
                                  std::to_string(model.num_links()) +
-                                 " links, nv = " + std::to_string(nv) + "): ";
+                                 " links, nv = " + std::to_string(model.nv()) + "): ";
   bool first = true;
   options.progress = [&](const std::string& line) {
-    Progress(kName, first ? model_line + line : line);
+    if (progress) progress(first ? model_line + line : line);
     first = false;
   };
   const JointLogs logs = ReadJointLogs(request.data, model);
   std::optional<JointLogs> validation_logs;
   if (request.validation) validation_logs = ReadJointLogs(*request.validation, model);
-  const IdentifyFromLogsResult id = IdentifyFromLogs(model, logs, validation_logs, options);
+  return IdentifyFromLogs(model, logs, validation_logs, options);
+}
+
+int RunIdentify(const IdentifyRequest& request, std::ostream& out) {
+  const Model& model = request.model;
+  const int nv = model.nv();
+  const std::vector<std::string> joints = CoordinateNames(model);
+  const IdentifyFromLogsResult id =
+      Identify(request, [](const std::string& line) { Progress(kName, line); });
   const ProcessedLogs &train = id.train, &valid = id.validation;
   const bool has_validation = id.has_validation;
   const BaseParameters& base = id.base;
   const LeastSquaresResult& ls = id.least_squares;
   const ConsistentResult& consistent = id.consistent;
-  const IdentificationFit &fit = id.fit, &fit_consistent = id.fit_consistent,
-                          &fit_valid = id.validation_fit,
-                          &fit_valid_consistent = id.validation_fit_consistent;
-  const VectorX &beta = id.beta, &prior = id.prior, &tau_valid = id.validation_tau;
-  const std::vector<std::string>& warnings = id.warnings;
+  const IdentificationFit &fit = id.fit, &fit_valid = id.validation_fit;
+  const VectorX &beta = id.beta, &prior = id.prior;
   const int p = id.num_standard_parameters, r = base.rank();
   const char* method_name = IdentifyMethodName(request.method);
   // ---- report ----
@@ -119,58 +129,7 @@ int RunIdentify(const IdentifyRequest& request, std::ostream& out) {
     json.BeginObject();
     json.Member("command", kName);
     json.Member("version", kVersion);
-    json.Key("model");
-    json.BeginObject();
-    json.Member("path", request.model_path.string());
-    json.Member("name", model.name());
-    json.Member("num_links", model.num_links());
-    json.Member("nv", nv);
-    json.EndObject();
-    json.Key("joints");
-    json.BeginArray();
-    for (const std::string& j : joints) json.String(j);
-    json.EndArray();
-    json.Member("method", method_name);
-    json.Member("training_samples", static_cast<int>(train.t.size()));
-    json.Member("validation_samples", has_validation ? static_cast<int>(valid.t.size()) : 0);
-    json.Member("sample_rate_hz", train.rate_hz);
-    json.Member("num_standard_parameters", p);
-    json.Member("num_base_parameters", r);
-    json.Member("condition_number", ls.condition_number);
-    json.Member("relative_error", fit.relative_error);
-    json.Member("rms_residual_per_joint", fit.rms_residual);
-    json.Member("rms_measured_per_joint", ls.rms_measured);
-    json.Member("noise_sigma_per_joint", ls.channel_sigma);
-    if (has_validation) {
-      json.Member("validation_rms_per_joint", fit_valid.rms_residual);
-      json.Member("validation_relative_error", fit_valid.relative_error);
-      json.Member("validation_rms_measured_per_joint", RmsPerChannel(tau_valid, nv));
-    }
-    json.Key("consistent");
-    json.BeginObject();
-    json.Member("relative_error", fit_consistent.relative_error);
-    json.Member("rms_residual_per_joint", fit_consistent.rms_residual);
-    if (has_validation) json.Member("validation_rms_per_joint", fit_valid_consistent.rms_residual);
-    json.Member("iterations", consistent.iterations);
-    json.Key("converged");
-    json.Bool(consistent.converged);
-    json.Member("prior_weight", request.prior_weight);
-    json.EndObject();
-    json.Key("base_parameters");
-    json.BeginArray();
-    for (int k = 0; k < r; ++k) {
-      json.BeginObject();
-      json.Member("expression", base.expressions[k]);
-      json.Member("value", beta[k]);
-      json.Member("std_dev", ls.std_dev[k]);
-      json.Member("relative_std_percent", ls.relative_std_percent[k]);
-      json.EndObject();
-    }
-    json.EndArray();
-    json.Key("warnings");
-    json.BeginArray();
-    for (const std::string& w : warnings) json.String(w);
-    json.EndArray();
+    WriteIdentifySummary(model, request.model_path.string(), IdentifyOptions(request), id, &json);
     json.EndObject();
   }
 
@@ -236,12 +195,6 @@ int RunIdentify(const IdentifyRequest& request, std::ostream& out) {
 
 namespace {
 
-struct IdentifyArgs {
-  CommonOptions common;
-  std::string method;
-  CLI::Option* method_option = nullptr;
-};
-
 IdentifyMethod ParseMethod(const std::string& text, const std::string& what) {
   return Config::EnumFromText<IdentifyMethod>(text, what,
                                               {{"ols", IdentifyMethod::kOls},
@@ -281,7 +234,9 @@ IdentifyData ReadDataSection(const Config& in, const YAML::Node& node, const std
   return d;
 }
 
-IdentifyRequest ResolveRequest(const IdentifyArgs& args) {
+}  // namespace
+
+IdentifyRequest ReadIdentifyRequest(const IdentifyArgs& args) {
   if (args.common.config_path.empty())
     throw Error("CONFIG: motid identify needs a config file (see 'motid identify --help')");
   const Config config = Config::Load(args.common.config_path);
@@ -376,7 +331,7 @@ IdentifyRequest ResolveRequest(const IdentifyArgs& args) {
   }
 
   if (const YAML::Node pa = root["parameters"]) ReadRegressorParameters(in, pa, &request.regressor);
-  if (*args.method_option) {
+  if (args.method_option && *args.method_option) {
     request.method = ParseMethod(args.method, "--method");
   } else if (root["method"]) {
     request.method =
@@ -395,8 +350,6 @@ IdentifyRequest ResolveRequest(const IdentifyArgs& args) {
   return request;
 }
 
-}  // namespace
-
 SubcommandAction AddIdentifyCommand(CLI::App* command) {
   auto args = std::make_shared<IdentifyArgs>();
   AddCommonOptions(command, &args->common);
@@ -409,7 +362,7 @@ SubcommandAction AddIdentifyCommand(CLI::App* command) {
       "The config names the URDF, the data files and the processing; docs/identification.md "
       "describes every key. With --out DIR: base_parameters.csv, standard_parameters.csv, "
       "identified.urdf, report.json, torques.png (and validation_torques.png).");
-  return [args] { return RunIdentify(ResolveRequest(*args), std::cout); };
+  return [args] { return RunIdentify(ReadIdentifyRequest(*args), std::cout); };
 }
 
 }  // namespace motid::app

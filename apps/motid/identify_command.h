@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -14,6 +15,10 @@
 #include "motid/ident/regressor.h"
 #include "motid/model/model.h"
 #include "motid/spatial/types.h"
+
+namespace CLI {
+class Option;
+}  // namespace CLI
 
 namespace motid::app {
 
@@ -38,10 +43,28 @@ struct IdentifyRequest {
   std::string out_dir;  ///< empty: write no files
 };
 
+/// The options of IdentifyFromLogs that `request` gives (no progress callback).
+IdentifyFromLogsOptions IdentifyOptions(const IdentifyRequest& request);
+
+/// Reads the request's logs and identifies; progress lines go to `progress` (may be empty).
+IdentifyFromLogsResult Identify(const IdentifyRequest& request,
+                                const std::function<void(const std::string&)>& progress);
+
 /// Runs the identification, prints the summary to `out` and, with an out_dir, writes
 /// base_parameters.csv, standard_parameters.csv, identified.urdf, report.json and the torque
 /// plots. Throws motid::Error for bad data (exit 2) and std::runtime_error when writing fails.
 int RunIdentify(const IdentifyRequest& request, std::ostream& out);
+
+/// The command line of `motid identify`.
+struct IdentifyArgs {
+  CommonOptions common;
+  std::string method;
+  CLI::Option* method_option = nullptr;  ///< --method, when given, overrides the config's method
+};
+
+/// Reads and checks the config named by `args` (motid::Error naming file, line and key path);
+/// with an output folder, prepares it.
+IdentifyRequest ReadIdentifyRequest(const IdentifyArgs& args);
 
 /// Registry entry point: declares the options of `motid identify` on `command`.
 SubcommandAction AddIdentifyCommand(CLI::App* command);

@@ -2,7 +2,8 @@
 find_package(Ceres REQUIRED)
 find_package(TBB REQUIRED)
 motid_add_library(calib
-  SOURCES src/skeleton.cc src/inverse_kinematics.cc src/calibration.cc src/calibrate_subject.cc src/model_ik.cc
+  SOURCES src/skeleton.cc src/inverse_kinematics.cc src/calibration.cc src/calibrate_subject.cc src/calibrate_summary.cc
+    src/model_ik.cc
   PUBLIC_DEPS motid::model motid::io
   PRIVATE_DEPS motid::cmtm Ceres::ceres TBB::tbb)
 

@@ -3,6 +3,7 @@ find_library(MOTID_TINYXML_LIBRARY tinyxml REQUIRED)
 
 motid_add_library(dynamics
   SOURCES src/external_loads.cc src/inverse_dynamics_setup.cc src/plate_loads.cc src/run_dynamics.cc src/trial_dynamics.cc
+          src/dynamics_summary.cc
           src/xml_util.cc
   PUBLIC_DEPS motid::cmtm motid::io motid::ident
   PRIVATE_DEPS ${MOTID_TINYXML_LIBRARY})

@@ -1,7 +1,7 @@
 find_package(Ceres REQUIRED)
 find_package(TBB REQUIRED)
 motid_add_library(excite
-  SOURCES src/criterion.cc src/design.cc src/design_excitation.cc
+  SOURCES src/criterion.cc src/design.cc src/design_excitation.cc src/excite_summary.cc
   PUBLIC_DEPS motid::ident motid::motion motid::bspline
   PRIVATE_DEPS Ceres::ceres TBB::tbb)
 

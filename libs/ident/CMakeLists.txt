@@ -2,7 +2,7 @@ find_package(Ceres REQUIRED)
 motid_add_library(ident
   SOURCES src/regressor.cc src/base_parameters.cc src/estimation.cc src/consistent.cc
           src/floating_base.cc src/identify_from_logs.cc src/joint_log_files.cc src/signal.cc
-          src/natural_spline.cc src/coordinate_filter.cc
+          src/natural_spline.cc src/coordinate_filter.cc src/identify_summary.cc
   PUBLIC_DEPS motid::cmtm
   PRIVATE_DEPS Ceres::ceres motid::io)
 
