@@ -21,7 +21,7 @@ import os as _os
 from . import _motid
 from ._motid import *  # noqa: F401,F403  (the bindings, documented in __init__.pyi)
 from ._motid import __version__  # noqa: F401
-from ._pipelines import Result, optimize  # noqa: F401
+from ._pipelines import Result, calibrate, dynamics, excite, identify, optimize  # noqa: F401
 
 # Built-in models by name, as the motid command accepts them in configs (--model).
 _MODEL_SPEC_HELP = "spherical5, humanoid, serialN or random:N:SEED"

@@ -40,5 +40,6 @@ void BindDynamics(py::module_& m);
 void BindRegressor(py::module_& m);
 void BindTrajectories(py::module_& m);
 void BindPipelines(py::module_& m);
+void BindCommands(py::module_& m);
 
 }  // namespace motid::python

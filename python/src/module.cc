@@ -14,5 +14,8 @@ PYBIND11_MODULE(_motid, m) {
   motid::python::BindTrajectories(m);
 #ifdef MOTID_PYTHON_PIPELINES
   motid::python::BindPipelines(m);
+#ifdef MOTID_PYTHON_COMMANDS
+  motid::python::BindCommands(m);
+#endif
 #endif
 }
