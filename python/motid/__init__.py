@@ -21,7 +21,8 @@ import os as _os
 from . import _motid
 from ._motid import *  # noqa: F401,F403  (the bindings, documented in __init__.pyi)
 from ._motid import __version__  # noqa: F401
-from ._pipelines import Result, calibrate, dynamics, excite, identify, optimize  # noqa: F401
+from ._pipelines import (Result, calibrate, dynamics, excite, identify,  # noqa: F401
+                         optimize)
 
 # Built-in models by name, as the motid command accepts them in configs (--model).
 _MODEL_SPEC_HELP = "spherical5, humanoid, serialN or random:N:SEED"
@@ -55,10 +56,12 @@ def _builtin_model(spec, what="model"):
 
 
 def _read_model_file(path, floating_base=False, package_paths=()):
-    """Reads a model file by its suffix: .urdf (urdfdom) and .osim."""
-    if path.lower().endswith(".osim"):
-        raise ValueError(f"{path}: OpenSim models are read as URDF: convert it with tools/osim2urdf")
-    return _motid.read_urdf(path, floating_base=floating_base, package_paths=list(package_paths))
+    """Reads a model file by its suffix (.urdf, .osim) through motid::LoadModel; the model keeps
+    the file's coordinate names (model.coordinate_names)."""
+    model, names, _ = _motid._load_model(path, floating_base=floating_base,
+                                         package_paths=list(package_paths))
+    model._coordinate_names = names
+    return model
 
 
 _MODEL_FILE_SUFFIXES = (".urdf", ".osim")
@@ -67,11 +70,14 @@ _MODEL_FILE_SUFFIXES = (".urdf", ".osim")
 def load(spec, *, floating_base=False, package_paths=()):
     """load(spec, *, floating_base=False, package_paths=()) -> Model
 
-    A model from a file ("robot.urdf"; a path-like object works too) or a built-in model by name:
+    A model from a file ("robot.urdf" or an OpenSim "model.osim", by the suffix; a path-like
+    object works too) or a built-in model by name:
     "humanoid" (nv = 36, free-floating), "spherical5" (the paper's Sec. V arm), "serialN" (N
     revolute joints, e.g. "serial25"), "random:N:SEED" (a random tree). floating_base gives a
-    file's root link a free joint; package_paths are searched for package:// mesh URIs. Raises
-    ValueError naming the file, line and element on bad input.
+    URDF's root link a free joint; package_paths are searched for package:// mesh URIs. A file's
+    coordinate names (OpenSim's for a .osim: pelvis_tilt, hip_flexion_r, ...) are
+    model.coordinate_names, in q order. Raises ValueError naming the file, line and element on
+    bad input.
     """
     spec = _os.fspath(spec)
     if spec.lower().endswith(_MODEL_FILE_SUFFIXES):

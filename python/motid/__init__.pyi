@@ -29,6 +29,9 @@ class Model:
     def gravity(self) -> Array:
         """(3,) [m/s^2], world frame."""
     @property
+    def coordinate_names(self) -> list[str]:
+        """nv names in q order: a .osim file's coordinates, else joint (or joint[k]) names."""
+    @property
     def link_names(self) -> list[str]: ...
     @property
     def joint_names(self) -> list[str]: ...
@@ -74,7 +77,8 @@ class Data:
 
 def load(spec: Union[str, PathLike[str]], *, floating_base: bool = False,
          package_paths: Iterable[str] = ()) -> Model:
-    """A URDF file or a built-in model: humanoid, spherical5, serialN, random:N:SEED."""
+    """A .urdf or .osim file (motid::LoadModel) or a built-in model: humanoid, spherical5,
+    serialN, random:N:SEED."""
 def read_urdf(path: str, floating_base: bool = False, package_paths: list[str] = ...) -> Model: ...
 def parse_urdf(xml: str, display_name: str = "<string>", floating_base: bool = False) -> Model: ...
 def humanoid() -> Model: ...
@@ -184,10 +188,32 @@ class FourierTrajectory(JointTrajectory):
 def bspline_num_bases(degree: int, t_start: float, t_end: float, spacing: float) -> int: ...
 
 class Result:
-    """A pipeline's outcome: summary (dict) and arrays (dict of NumPy arrays, also attributes)."""
+    """A pipeline's outcome: summary (the command's summary as a dict), arrays (dict of NumPy
+    float64 arrays) and labels (dict of name lists); entries of arrays and labels are also
+    attributes."""
     summary: dict[str, Any]
     arrays: dict[str, Array]
-    def __getattr__(self, name: str) -> Array: ...
+    labels: dict[str, list[str]]
+    model: Model  # calibrate: the calibrated skeleton
+    def __getattr__(self, name: str) -> Any: ...
 
-def optimize(config: Union[Mapping[str, Any], str, PathLike[str]]) -> Result:
+Config = Union[Mapping[str, Any], str, PathLike[str]]
+
+def optimize(config: Config) -> Result:
     """The motion optimization of `motid optimize`, from the same config (dict or YAML path)."""
+def calibrate(config: Config, *, frames: int = 0, threads: int = 0) -> Result:
+    """`motid calibrate`: summary.json's numbers; arrays time (F,), q (F, nv), marker_error
+    (F, M) [m], frame_rms, frame_max, ik_cost (F,), parameters, nominal_parameters (P,); labels
+    coordinates, markers, parameters; model, the calibrated skeleton."""
+def identify(config: Config) -> Result:
+    """`motid identify`: report.json's numbers; arrays time (n,), q, qd, qdd, tau, predicted_tau,
+    residuals, consistent_predicted_tau (n, nv) (and validation_*), base_parameters,
+    base_std_dev (r,), parameters, prior_parameters (p,); labels joints, base_parameters,
+    parameters."""
+def excite(config: Config) -> Result:
+    """`motid excite`: the report's numbers; arrays times (K,), q, qd, qdd, tau (K, nv) and
+    baseline_*, parameters, baseline_parameters; labels joints, limits."""
+def dynamics(config: Config) -> Result:
+    """`motid dynamics` (a YAML config or an OpenSim setup .xml): summary.json's numbers; arrays
+    time (T,), q, qd, qdd, moments, powers (T, nv), residual_force, residual_moment (T, 3);
+    labels coordinates, moments."""

@@ -18,10 +18,12 @@ class Result:
     joints or coordinates, markers, parameters that the arrays' columns stand for). The entries of
     `arrays` and `labels` are also attributes."""
 
-    def __init__(self, summary, arrays, labels=None):
+    def __init__(self, summary, arrays, labels=None, model=None):
         self.summary = summary
         self.arrays = arrays
         self.labels = labels or {}
+        if model is not None:
+            self.model = model
 
     def __getattr__(self, name):
         arrays = self.__dict__.get("arrays", {})
@@ -73,12 +75,12 @@ def _run(pipeline, config, name, *, project_root=False):
 
 
 def _result(output):
-    """A Result from a binding's (summary, arrays[, labels]); a summary given as JSON text (the
-    command's own writer made it) is parsed."""
-    summary, arrays, *labels = output
+    """A Result from a binding's (summary, arrays[, labels[, model]]); a summary given as JSON
+    text (the command's own writer made it) is parsed."""
+    summary, arrays, *rest = output
     if isinstance(summary, str):
         summary = json.loads(summary)
-    return Result(summary, arrays, *labels)
+    return Result(summary, arrays, *rest)
 
 
 def _binding(name):
@@ -124,9 +126,10 @@ def calibrate(config, *, frames=0, threads=0):
     scale per link, rms_m / max_m / frames per marker), the arrays time (F,) [s], q (F, nv) joint
     coordinates [rad, m], marker_error (F, M) model-to-measured marker distances [m] (NaN where
     a marker is missing), frame_rms and frame_max (F,) [m], ik_cost (F,), parameters and
-    nominal_parameters (P,) (the calibrated and nominal geometry parameters [m or scale]), and
-    labels coordinates (nv), markers (M), parameters (P). The command's files and video are not
-    written. ValueError for a bad config or trial (the command's message), RuntimeError when the
+    nominal_parameters (P,) (the calibrated and nominal geometry parameters [m or scale]), the
+    labels coordinates (nv), markers (M), parameters (P), and model: the calibrated skeleton as a
+    motid.Model (the command's model.urdf is model.to_urdf()). The command's files and video are
+    not written. ValueError for a bad config or trial (the command's message), RuntimeError when the
     computation fails; progress at INFO to the logger "motid".
     """
     return _run(lambda path, log: _binding("_calibrate")(path, frames, threads, log), config,

@@ -101,7 +101,10 @@ py::tuple Calibrate(const std::string& config_path, int frames, int threads, con
   labels["coordinates"] = CoordinateNames(r->model);
   labels["markers"] = marker_names;
   labels["parameters"] = parameter_names;
-  return py::make_tuple(summary, arrays, labels);
+  // The calibrated skeleton (the command's model.urdf), with the request's coordinate names.
+  py::object model = py::cast(o->skeleton.ScaledModel(o->result.geometry));
+  model.attr("_coordinate_names") = labels["coordinates"];
+  return py::make_tuple(summary, arrays, labels, model);
 }
 
 py::tuple Identify(const std::string& config_path, const Log& log) {
@@ -235,7 +238,7 @@ py::tuple Dynamics(const std::string& config_path, const Log& log) {
 void BindCommands(py::module_& m) {
   m.def("_calibrate", &Calibrate, py::arg("config_path"), py::arg("frames"), py::arg("threads"),
         py::arg("log"),
-        "_calibrate(config_path, frames, threads, log) -> (summary_json, arrays, labels); "
+        "_calibrate(config_path, frames, threads, log) -> (summary_json, arrays, labels, model); "
         "motid.calibrate() wraps it.");
   m.def("_identify", &Identify, py::arg("config_path"), py::arg("log"),
         "_identify(config_path, log) -> (summary_json, arrays, labels); motid.identify() wraps "

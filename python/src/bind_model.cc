@@ -11,6 +11,8 @@
 #include "bindings.h"
 #include "motid/cmtm/inverse_dynamics.h"
 #include "motid/model/builders.h"
+#include "motid/model/coordinate_names.h"
+#include "motid/model/model_file.h"
 #include "motid/model/urdf.h"
 
 namespace motid::python {
@@ -52,7 +54,7 @@ Eigen::Matrix4d Homogeneous(const Transform& A) {
 }  // namespace
 
 void BindModel(py::module_& m) {
-  py::class_<Model>(m, "Model", R"doc(
+  py::class_<Model>(m, "Model", py::dynamic_attr(), R"doc(
 A kinematic tree, constant once built (links ordered parent before child). Create one with
 motid.load(), motid.read_urdf() or a built-in model (motid.humanoid(), motid.serial_chain(), ...),
 then a workspace with model.create_data(). Coordinates q, qd, qdd and torques tau have nv entries;
@@ -66,6 +68,17 @@ spherical joints use rotation vectors, free joints translation + rotation vector
       .def_property_readonly(
           "gravity", [](const Model& model) { return Vector3(model.gravity()); },
           "Gravity in the world frame, shape (3,) [m/s^2].")
+      .def_property_readonly(
+          "coordinate_names",
+          [](const py::object& self) -> py::object {
+            // A model read from a file keeps the file's names (OpenSim's coordinates).
+            const py::dict own = self.attr("__dict__");
+            if (own.contains("_coordinate_names")) return own["_coordinate_names"];
+            return py::cast(CoordinateNames(self.cast<const Model&>()));
+          },
+          "Names of the coordinates, one per entry of q (nv): a .osim file's coordinate names;\n"
+          "otherwise the joint's name for a 1-DOF joint and '<joint>[k]' for coordinate k of a\n"
+          "spherical or free joint, as motid's tables name them.")
       .def_property_readonly("link_names", PerLink(&Link::name),
                              "Names of the links, in link order.")
       .def_property_readonly(
@@ -167,6 +180,27 @@ the last computation, all in link frames; 6-vectors are [linear; angular] (paper
           "model", [](const ModelData& d) { return d.model; }, py::return_value_policy::reference,
           "The Model this workspace belongs to.");
 
+  m.def(
+      "_load_model",
+      [](const std::string& path, bool floating_base,
+         const std::vector<std::string>& package_paths) {
+        ModelLoadOptions options;
+        options.urdf.floating_base = floating_base;
+        options.urdf.package_paths = package_paths;
+        options.urdf.read_geometry = false;
+        LoadedModel loaded;
+        {
+          py::gil_scoped_release release;
+          loaded = LoadModel(path, options);
+        }
+        std::vector<std::string> names;
+        for (const OsimCoordinate& c : loaded.coordinates) names.push_back(c.name);
+        return py::make_tuple(std::move(loaded.model), names, loaded.format);
+      },
+      py::arg("path"), py::arg("floating_base") = false,
+      py::arg("package_paths") = std::vector<std::string>{},
+      "_load_model(path, floating_base, package_paths) -> (Model, coordinate names, format)\n\n"
+      "motid::LoadModel: a .urdf or .osim file by its extension; motid.load() wraps it.");
   m.def(
       "read_urdf",
       [](const std::string& path, bool floating_base,

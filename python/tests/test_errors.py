@@ -99,8 +99,14 @@ def test_bad_urdf_names_the_file_and_line(tmp_path):
         motid.load(path)
     with pytest.raises(ValueError, match="cannot open"):
         motid.load(tmp_path / "absent.urdf")
-    with pytest.raises(ValueError, match="tools/osim2urdf"):
+    with pytest.raises(ValueError, match="model.osim: cannot open"):
         motid.load(tmp_path / "model.osim")
+    broken = tmp_path / "broken.osim"
+    broken.write_text('<OpenSimDocument Version="40000">\n<Model name="m">\n</OpenSimDocument>\n')
+    with pytest.raises(ValueError, match="broken.osim"):
+        motid.load(broken)
+    with pytest.raises(ValueError, match="model.sdf"):
+        motid.load(tmp_path / "model.sdf")
 
 
 def test_bundled_urdf_loads():
