@@ -58,6 +58,14 @@ MatrixX SampleRows(const VectorX& v, int nv) {
       v.data(), v.size() / nv, nv);
 }
 
+// arrays[prefix + "q"], [.. "qd"], [.. "qdd"]: a motion sampled over time (samples x nv).
+void SetMotion(py::dict& arrays, const std::string& prefix, const MatrixX& q, const MatrixX& qd,
+               const MatrixX& qdd) {
+  arrays[py::str(prefix + "q")] = q;
+  arrays[py::str(prefix + "qd")] = qd;
+  arrays[py::str(prefix + "qdd")] = qdd;
+}
+
 VectorX Column(const std::vector<double>& v) {
   return Eigen::Map<const VectorX>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
@@ -129,9 +137,7 @@ py::tuple Identify(const std::string& config_path, const Log& log) {
   const auto add_run = [&](const std::string& prefix, const ProcessedLogs& d,
                            const IdentificationFit& fit, const IdentificationFit& consistent) {
     arrays[(prefix + "time").c_str()] = d.t;
-    arrays[(prefix + "q").c_str()] = d.q;
-    arrays[(prefix + "qd").c_str()] = d.qd;
-    arrays[(prefix + "qdd").c_str()] = d.qdd;
+    SetMotion(arrays, prefix, d.q, d.qd, d.qdd);
     arrays[(prefix + "tau").c_str()] = d.tau;
     const MatrixX predicted = SampleRows(fit.predicted, nv);
     arrays[(prefix + "predicted_tau").c_str()] = predicted;
@@ -179,13 +185,9 @@ py::tuple Excite(const std::string& config_path, const Log& log) {
   }
   py::dict arrays;
   arrays["times"] = r->output_times;
-  arrays["q"] = r->q;
-  arrays["qd"] = r->qd;
-  arrays["qdd"] = r->qdd;
+  SetMotion(arrays, "", r->q, r->qd, r->qdd);
   arrays["tau"] = r->tau;
-  arrays["baseline_q"] = r->baseline_q;
-  arrays["baseline_qd"] = r->baseline_qd;
-  arrays["baseline_qdd"] = r->baseline_qdd;
+  SetMotion(arrays, "baseline_", r->baseline_q, r->baseline_qd, r->baseline_qdd);
   arrays["baseline_tau"] = r->baseline_tau;
   arrays["parameters"] = r->design.params;
   arrays["baseline_parameters"] = r->design.baseline_params;
@@ -220,9 +222,7 @@ py::tuple Dynamics(const std::string& config_path, const Log& log) {
   const TrialDynamicsResult& r = report->result;
   py::dict arrays;
   arrays["time"] = r.time;
-  arrays["q"] = r.q;
-  arrays["qd"] = r.qd;
-  arrays["qdd"] = r.qdd;
+  SetMotion(arrays, "", r.q, r.qd, r.qdd);
   arrays["moments"] = r.generalized_forces;
   arrays["powers"] = r.powers;
   arrays["residual_force"] = MatrixX(r.residual_force);
