@@ -49,7 +49,7 @@ def _run(pipeline, config, name, *, project_root=False):
     """Runs `pipeline(config_path, log)` on a config file or dict; a dict is written as JSON (which
     YAML reads) to a temporary file, and messages name it "<config dict>" instead. With
     project_root, a dict's relative paths are taken from its `project_root` key, itself relative
-    to the working folder (default: the working folder), as the command takes them from a file's."""
+    to the working folder (default: the working folder), as the command takes a file's."""
     log = lambda line: _log.info("%s: %s", name, line)  # noqa: E731
     if isinstance(config, (str, os.PathLike)):
         return _result(pipeline(os.fspath(config), log))

@@ -6,6 +6,8 @@ import json
 import logging
 import os
 import subprocess
+import threading
+import time
 
 import numpy as np
 import pytest
@@ -15,7 +17,8 @@ import motid
 ROOT = os.environ.get("MOTID_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
 SHARED = os.environ.get("MOTID_SHARED") or os.path.join(ROOT, "..", "shared")
 EXE = os.environ.get("MOTID_EXE")
-needs_cli = pytest.mark.skipif(not EXE, reason="MOTID_EXE not set (built without the motid command)")
+needs_cli = pytest.mark.skipif(not EXE,
+                               reason="MOTID_EXE not set (built without the motid command)")
 EXAMPLES = os.path.join(ROOT, "data", "examples")
 
 # Keys whose values are wall-clock measurements, different in every run.
@@ -250,3 +253,25 @@ def test_missing_config_and_wrong_type(command, tmp_path):
         getattr(motid, command)(tmp_path / "absent.yaml")
     with pytest.raises(TypeError, match="config: expected a dict or the path"):
         getattr(motid, command)(3.5)
+
+
+def test_the_gil_is_released_while_the_pipeline_runs():
+    shared("data/ident/panda_gaz2019_GPL3/exciting_traj_torques.txt")
+    ticks, done = [0], threading.Event()
+
+    def ticker():  # runs only while the main thread does not hold the GIL
+        while not done.is_set():
+            ticks[0] += 1
+            time.sleep(0.0005)
+
+    thread = threading.Thread(target=ticker)
+    thread.start()
+    start = time.perf_counter()
+    try:
+        motid.identify(os.path.join(EXAMPLES, "identify_panda.yaml"))
+    finally:
+        done.set()
+        thread.join()
+    elapsed = time.perf_counter() - start
+    # Holding the GIL, the ticker would run only at the few progress lines.
+    assert ticks[0] > 0.1 * elapsed / 0.0005 and ticks[0] > 50, (ticks[0], elapsed)
