@@ -9,6 +9,7 @@ motid_add_library(calib
 
 if(MOTID_BUILD_TESTS)
   motid_add_test(calib_test SOURCES tests/skeleton_test.cc tests/calibration_test.cc
+    tests/calibrate_summary_test.cc
     DEPS motid::calib motid::cmtm motid::test_support)
   target_compile_definitions(calib_test PRIVATE MOTID_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   motid_add_test(calib_model_ik_test SOURCES tests/model_ik_test.cc
