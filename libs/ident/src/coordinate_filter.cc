@@ -4,6 +4,8 @@
 #include <string>
 
 #include "motid/core/error.h"
+#include "motid/core/format.h"
+#include "motid/ident/signal.h"
 
 namespace motid {
 
@@ -72,15 +74,35 @@ NaturalSpline ProcessCoordinates(const Eigen::Ref<const VectorX>& t,
                 " times");
   if (options.cutoff_hz < 0.0) return NaturalSpline(options.spline_degree, t, q);
   if (n < 4) throw Error("coordinates: " + std::to_string(n) + " samples, at least 4 to filter");
-  const double dt = (t[n - 1] - t[0]) / static_cast<double>(n - 1);
-  for (Eigen::Index i = 1; i < n; ++i)
-    if (!(std::abs((t[i] - t[i - 1]) - dt) <= 1e-6 * dt))
-      throw Error("coordinates: samples are not uniformly spaced in time (step " +
-                  std::to_string(t[i] - t[i - 1]) + " s at sample " + std::to_string(i) +
-                  ", mean " + std::to_string(dt) + " s); filtering needs a uniform rate");
+  // OpenSim's Storage resamples linearly at its smallest step when the steps are not uniform
+  // (times written rounded to 1 ms, as in many TRC and MOT files), then filters.
+  const double mean_step = (t[n - 1] - t[0]) / static_cast<double>(n - 1);
+  double min_step = mean_step;
+  Eigen::Index min_at = 1;
+  bool uniform = true;
+  for (Eigen::Index i = 1; i < n; ++i) {
+    const double step = t[i] - t[i - 1];
+    if (!(step > 0.0))
+      throw Error("coordinates: time does not increase at sample " + std::to_string(i) + " (" +
+                  FormatShortest(t[i - 1]) + " s, then " + FormatShortest(t[i]) + " s)");
+    uniform = uniform && std::abs(step - mean_step) <= 1e-6 * mean_step;
+    if (step < min_step) {
+      min_step = step;
+      min_at = i;
+    }
+  }
   VectorX tp = t;
   MatrixX qp = q;
-  PadOddReflection(static_cast<int>(n / 2), &tp, &qp);
+  if (!uniform) {
+    if (min_step < 0.5 * mean_step)
+      throw Error(
+          "coordinates: samples are too irregular in time to resample for filtering (step " +
+          FormatShortest(min_step) + " s at sample " + std::to_string(min_at) +
+          ", below half the mean step " + FormatShortest(mean_step) + " s)");
+    qp = ResampleUniform(t, q, 1.0 / min_step, &tp);
+  }
+  const double dt = uniform ? mean_step : min_step;
+  PadOddReflection(static_cast<int>(tp.size() / 2), &tp, &qp);
   return NaturalSpline(options.spline_degree, tp,
                        LowpassThirdOrderZeroPhase(qp, dt, options.cutoff_hz));
 }

@@ -196,12 +196,43 @@ TEST(CoordinateFilter, ProcessedCoordinatesFollowASlowMotion) {
   }
   VectorX uneven = t;
   uneven[5] += 0.001;
-  EXPECT_THROW(ProcessCoordinates(uneven, q), Error);
+  VectorX backwards = t;
+  backwards[5] = backwards[4];
+  EXPECT_THROW(ProcessCoordinates(backwards, q), Error);
+  VectorX bunched = t;
+  bunched[5] = bunched[4] + 0.2 * (t[1] - t[0]);
+  EXPECT_THROW(ProcessCoordinates(bunched, q), Error);
   CoordinateFilterOptions off;
   off.cutoff_hz = -1;
   const NaturalSpline raw = ProcessCoordinates(uneven, q, off);
   raw.Evaluate(uneven[5], 0, x);
   EXPECT_NEAR(x[0], q(5, 0), 1e-12);
+}
+
+// Times rounded to 1 ms (60 Hz written as 0, 0.017, 0.033, ...) are resampled at the smallest step
+// before filtering: the result follows the motion as closely as with exact times.
+TEST(CoordinateFilter, TimesRoundedToMillisecondsAreResampled) {
+  const int n = 121;
+  VectorX exact(n), rounded(n);
+  MatrixX q_exact(n, 1), q_rounded(n, 1);
+  for (int i = 0; i < n; ++i) {
+    exact[i] = i / 60.0;
+    rounded[i] = std::round(exact[i] * 1000.0) / 1000.0;
+    q_exact(i, 0) = 0.4 * std::sin(1.3 * exact[i]);
+    q_rounded(i, 0) = q_exact(i, 0);  // the value belongs to the exact time
+  }
+  const NaturalSpline a = ProcessCoordinates(exact, q_exact);
+  const NaturalSpline b = ProcessCoordinates(rounded, q_rounded);
+  VectorX xa(1), xb(1), va(1), vb(1);
+  for (double time = 0.2; time <= 1.8; time += 0.05) {
+    a.Evaluate(time, 0, xa);
+    b.Evaluate(time, 0, xb);
+    a.Evaluate(time, 1, va);
+    b.Evaluate(time, 1, vb);
+    // Rounding moves a sample by at most 0.5 ms: 0.52 rad/s * 0.5 ms = 2.6e-4 rad.
+    EXPECT_NEAR(xb[0], 0.4 * std::sin(1.3 * time), 4e-4);
+    EXPECT_NEAR(vb[0], va[0], 2e-2);
+  }
 }
 
 }  // namespace

@@ -34,9 +34,11 @@ struct CoordinateFilterOptions {
 /// q(t) and its first two time derivatives from sampled coordinates, the way OpenSim's ID tool
 /// processes its coordinates file: with filtering on, pad by half the number of samples (odd
 /// reflection), low-pass (LowpassThirdOrderZeroPhase); then fit the natural interpolating spline
-/// through the (padded, filtered) samples. Samples must be uniformly spaced in time when
-/// filtering (relative spread of the steps below 1e-6).
-/// @throws motid::Error naming the problem (too few samples, non-uniform or non-increasing times,
+/// through the (padded, filtered) samples. Samples that are not uniformly spaced in time (steps
+/// differing by more than 1e-6 relative, such as times rounded to 1 ms) are first resampled
+/// linearly at the smallest step, as OpenSim's Storage does before filtering.
+/// @throws motid::Error naming the problem (too few samples, non-increasing times, a smallest step
+/// below half the mean step,
 /// non-finite values, a cut-off at or above the Nyquist frequency).
 NaturalSpline ProcessCoordinates(const Eigen::Ref<const VectorX>& t,
                                  const Eigen::Ref<const MatrixX>& q,
