@@ -4,7 +4,6 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <mutex>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -16,8 +15,10 @@
 #include "motid/bspline/bspline_trajectory.h"
 #include "motid/bspline/fourier_trajectory.h"
 #include "motid/core/json_writer.h"
+#include "motid/core/progress.h"
 #include "motid/excite/design_excitation.h"
 #include "motid/io/csv.h"
+#include "motid/io/number_format.h"
 #include "motid/model/coordinate_names.h"
 #include "motid/viz/plot.h"
 #include "version.h"
@@ -138,16 +139,20 @@ void WriteValue(JsonWriter* json, const std::string& key, const CriterionValue& 
 int RunExcite(const ExciteRequest& req) {
   const Model& model = req.model;
   DesignExcitationOptions options = req.options;
-  std::mutex mutex;
-  options.design.progress = [&mutex](int start, int stage, int iteration, double cost) {
-    std::lock_guard<std::mutex> lock(mutex);
-    Progress(kName, "start " + std::to_string(start) + " stage " + std::to_string(stage) +
-                        " iteration " + std::to_string(iteration) + ": cost " +
-                        FormatShortest(cost));
+  ProgressReporter reporter(&std::cerr, StderrProgressOptions(std::string("motid ").append(kName)));
+  options.design.candidate_progress = [&reporter](int done, int total) {
+    reporter.Update(done, total, "random feasible candidates");
+  };
+  options.design.progress = [&reporter, max = options.design.max_iterations](
+                                int start, int stage, int iteration, double cost) {
+    reporter.Update(iteration, max, "iterations",
+                    "start " + std::to_string(start) + " stage " + std::to_string(stage) +
+                        ", cost " + FormatDigits(cost, 5));
     return true;
   };
-  options.progress = [](const std::string& line) { Progress(kName, line); };
+  options.progress = [&reporter](const std::string& line) { reporter.Message(line); };
   const DesignExcitationResult r = DesignExcitation(model, options);
+  reporter.Finish();
   const ExcitationDesign& design = r.design;
   const BaseParameters& base = r.base;
 

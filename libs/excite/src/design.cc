@@ -2,6 +2,7 @@
 #include "motid/model/coordinate_names.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -187,6 +188,7 @@ ExcitationDesign DesignExcitation(const ExcitationProblem& problem,
   const int num_candidates = std::max(options.num_baseline, options.num_starts);
   std::vector<VectorX> candidates(num_candidates);
   std::vector<CriterionValue> values(num_candidates);
+  std::atomic<int> candidates_done{0};
   ParallelFor(num_candidates, options.num_threads, [&](int i) {
     std::mt19937_64 rng(options.seed * 1000003ULL + static_cast<std::uint64_t>(i));
     std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -194,6 +196,7 @@ ExcitationDesign DesignExcitation(const ExcitationProblem& problem,
     for (int k = 0; k < n; ++k) a[k] = problem.rest_params[k] + options.random_scale * u(rng);
     candidates[i] = ScaleToFeasible(check, problem.rest_params, a);
     criterion.Evaluate(candidates[i], nullptr, &values[i]);
+    if (options.candidate_progress) options.candidate_progress(++candidates_done, num_candidates);
   });
 
   ExcitationDesign design;

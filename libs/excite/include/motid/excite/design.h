@@ -55,6 +55,9 @@ struct ExcitationDesignOptions {
   /// Called after every iteration with (start, stage, iteration, cost), possibly from several
   /// threads at once; return false to stop that start.
   std::function<bool(int, int, int, double)> progress;
+  /// Called as the random feasible candidates are drawn, with (candidates done, candidates in
+  /// all), possibly from several threads at once; may be empty.
+  std::function<void(int, int)> candidate_progress;
   bool IsValid(std::string* error) const;
 };
 
