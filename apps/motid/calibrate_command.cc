@@ -27,11 +27,13 @@
 #include "motid/cmtm/data.h"
 #include "motid/cmtm/kinematics.h"
 #include "motid/core/json_writer.h"
+#include "motid/core/progress.h"
 #include "motid/io/c3d.h"
 #include "motid/io/csv.h"
 #include "motid/io/marker_file.h"
 #include "motid/io/marker_set.h"
 #include "motid/io/marker_trajectories.h"
+#include "motid/io/number_format.h"
 #include "motid/io/opensim_table.h"
 #include "motid/io/trc.h"
 #include "motid/model/coordinate_names.h"
@@ -197,8 +199,16 @@ int Run(const CalibrateArgs& args) {
   }
   options.motion_frames = r.motion.calibration_frames;
   options.motion_weights = r.motion.weights;
-  options.progress = [](const std::string& line) { Progress(kName, line); };
+  ProgressReporter reporter(&std::cerr, StderrProgressOptions(std::string("motid ").append(kName)));
+  options.progress = [&reporter](const std::string& line) { reporter.Message(line); };
+  options.ik.progress = [&reporter](int done, int total) {
+    reporter.Update(done, total, "frames");
+  };
+  options.calibration_progress = [&reporter](int iteration, int max, double cost) {
+    reporter.Update(iteration, max, "iterations", "cost " + FormatDigits(cost, 5));
+  };
   const CalibrateSubjectResult result = CalibrateSubject(skeleton, static_trial, motion, options);
+  reporter.Finish();
   const SkeletonGeometry& geometry = result.geometry;
   const CalibrationResult& calibration = result.calibration;
   const bool calibrate = result.calibrated;

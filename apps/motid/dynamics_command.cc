@@ -14,6 +14,7 @@
 #include "dynamics_config.h"
 #include "motid/core/atomic_file.h"
 #include "motid/core/json_writer.h"
+#include "motid/core/progress.h"
 #include "motid/io/opensim_table.h"
 #include "motid/viz/plot.h"
 
@@ -172,15 +173,12 @@ int Run(const DynamicsArgs& args) {
   if (!args.common.out_dir.empty()) PrepareOutputDirectory(args.common.out_dir, "--out");
 
   Progress(kName, "model " + config.request.model.string());
-  auto last = std::chrono::steady_clock::now();
-  config.request.trial.progress = [&last](int done, int total) {
-    const auto now = std::chrono::steady_clock::now();
-    if (done == total || now - last > std::chrono::seconds(2)) {
-      Progress(kName, std::to_string(done) + " of " + std::to_string(total) + " frames");
-      last = now;
-    }
+  ProgressReporter reporter(&std::cerr, StderrProgressOptions(std::string("motid ").append(kName)));
+  config.request.trial.progress = [&reporter](int done, int total) {
+    reporter.Update(done, total, "frames");
   };
   const DynamicsReport report = RunDynamics(config.request);
+  reporter.Finish();
   for (const std::string& note : report.notes) Progress(kName, note);
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

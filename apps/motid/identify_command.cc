@@ -16,6 +16,7 @@
 #include <Eigen/LU>
 
 #include "motid/core/json_writer.h"
+#include "motid/core/progress.h"
 #include "motid/ident/base_parameters.h"
 #include "motid/ident/consistent.h"
 #include "motid/ident/estimation.h"
@@ -92,8 +93,9 @@ int RunIdentify(const IdentifyRequest& request, std::ostream& out) {
                                  std::to_string(model.num_links()) +
                                  " links, nv = " + std::to_string(nv) + "): ";
   bool first = true;
+  ProgressReporter reporter(&std::cerr, StderrProgressOptions(std::string("motid ").append(kName)));
   options.progress = [&](const std::string& line) {
-    Progress(kName, first ? model_line + line : line);
+    reporter.Message(first ? model_line + line : line);
     first = false;
   };
   const JointLogs logs = ReadJointLogs(request.data, model);

@@ -20,7 +20,9 @@
 #include "motid/cmtm/data.h"
 #include "motid/cmtm/kinematics.h"
 #include "motid/core/json_writer.h"
+#include "motid/core/progress.h"
 #include "motid/io/csv.h"
+#include "motid/io/number_format.h"
 #include "motid/motion/continuation.h"
 #include "motid/spatial/so3.h"
 #include "motid/viz/camera.h"
@@ -344,26 +346,30 @@ int RunOptimize(const OptimizeRequest& req) {
   co.step_solver = req.step_solver;
   co.final_solver = req.final_solver;
   int solve = 0, num_solves = 1;
+  ProgressReporter reporter(&std::cerr, StderrProgressOptions(std::string("motid ").append(kName)));
   co.on_step = [&](int index, int num, int samples) {
     solve = index;
     num_solves = num;
-    Progress(kName, "solve " + std::to_string(index + 1) + "/" + std::to_string(num) + " on " +
-                        std::to_string(samples) + " samples" +
-                        (index + 1 < num ? " (continuation step)" : " (final bounds)"));
+    reporter.Message("solve " + std::to_string(index + 1) + "/" + std::to_string(num) + " on " +
+                     std::to_string(samples) + " samples" +
+                     (index + 1 < num ? " (continuation step)" : " (final bounds)"));
   };
+  // progress_every N > 0: a line every N iterations; 0: throttled (about one a second).
   const auto progress = [&](int stage, int iteration, double cost) {
-    if (req.progress_every > 0 && iteration % req.progress_every == 0) {
-      std::ostringstream line;
-      line << "solve " << solve + 1 << "/" << num_solves << " stage " << stage + 1 << " iteration "
-           << iteration << " cost " << std::setprecision(6) << cost;
-      Progress(kName, line.str());
-    }
+    const std::string detail = "solve " + std::to_string(solve + 1) + "/" +
+                               std::to_string(num_solves) + " stage " + std::to_string(stage + 1) +
+                               ", cost " + FormatDigits(cost, 5);
+    if (req.progress_every <= 0)
+      reporter.Update(iteration, 0, "iterations", detail);
+    else if (iteration % req.progress_every == 0)
+      reporter.Message("iteration " + std::to_string(iteration) + ", " + detail);
     return true;
   };
   co.step_solver.progress = progress;
   co.final_solver.progress = progress;
   const MotionContinuationSummary summary =
       SolveMotionWithContinuation(model, trajectory, times, req.terms, req.problem_options, co, &z);
+  reporter.Finish();
 
   MatrixX q, qd, qdd, tau;
   problem.Sample(z, &q, &qd, &qdd, &tau);

@@ -37,7 +37,7 @@ struct OptimizeRequest {
   std::vector<std::vector<double>> bound_scales;
   MotionProblemOptions problem_options;
   MotionSolverOptions step_solver, final_solver;
-  int progress_every = 1;
+  int progress_every = 0;  ///< 0: throttled progress lines; N: a line every N iterations
   OutputSettings output;
   std::string out_dir;
 };

@@ -19,6 +19,7 @@
 
 #include "motid/cmtm/data.h"
 #include "motid/cmtm/kinematics.h"
+#include "motid/core/progress.h"
 #include "motid/io/c3d.h"
 #include "motid/io/csv.h"
 #include "motid/io/marker_file.h"
@@ -613,6 +614,7 @@ int Run(const Request& r) {
   else
     video.formats = {VideoFormat::kImageSequence};
   VideoWriter writer(r.output, r.width, r.height, video);
+  ProgressReporter reporter(&std::cerr, StderrProgressOptions(std::string("motid ").append(kName)));
   for (std::size_t k = 0; k < qs.size(); ++k) {
     ComputeForwardKinematics(r.model, qs[k], &data);
     RenderOptions o = Style(r, box, scenes[k]);
@@ -620,7 +622,9 @@ int Run(const Request& r) {
     RenderModel(r.model, data, scenes[k].model_markers, scenes[k].measured_markers, camera, o,
                 &image);
     writer.Write(image);
+    reporter.Update(static_cast<long>(k + 1), static_cast<long>(qs.size()), "frames");
   }
+  reporter.Finish();
   writer.Close();
   Progress(kName, "wrote " + writer.Describe());
   std::cout << writer.output_path() << " " << r.width << "x" << r.height << " "

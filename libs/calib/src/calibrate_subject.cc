@@ -123,6 +123,10 @@ CalibrateSubjectResult CalibrateSubject(const Skeleton& skeleton,
     // Start: each frame's inverse kinematics with the nominal geometry.
     IkOptions start_options = options.ik;
     start_options.chunk_frames = 1;
+    start_options.progress = nullptr;
+    if (options.progress)
+      options.progress("calibrating " + std::to_string(options.parameters.size()) +
+                       " parameters on " + std::to_string(n) + " frames");
     for (Eigen::Index k = 0; k < n; ++k) {
       IkObjective obj = base;
       obj.marker_weights = weights[k];
@@ -135,6 +139,7 @@ CalibrateSubjectResult CalibrateSubject(const Skeleton& skeleton,
     calibration.marker_noise = options.marker_noise;
     calibration.max_iterations = options.calibration_iterations;
     calibration.threads = std::max(1, options.ik.threads);
+    calibration.progress = options.calibration_progress;
     out.calibration = Calibrate(skeleton, nominal, measured, q_start, calibration);
     out.geometry = out.calibration.geometry;
     if (options.progress)
@@ -146,6 +151,8 @@ CalibrateSubjectResult CalibrateSubject(const Skeleton& skeleton,
 
   // Inverse kinematics of every motion frame with the calibrated geometry.
   const auto t_ik = std::chrono::steady_clock::now();
+  if (options.progress)
+    options.progress("inverse kinematics of " + std::to_string(motion.time.size()) + " frames");
   out.ik = SolveIkTrial(skeleton, out.geometry, motion_objective, options.ik, motion.measured);
   out.ik_seconds = Seconds(t_ik);
   return out;

@@ -128,6 +128,19 @@ bool Observed(const Eigen::Ref<const VectorX>& y, int m) {
   return std::isfinite(y[3 * m]) && std::isfinite(y[3 * m + 1]) && std::isfinite(y[3 * m + 2]);
 }
 
+// Reports every iteration to CalibrationOptions::progress.
+class ProgressCallback final : public ceres::IterationCallback {
+ public:
+  explicit ProgressCallback(const CalibrationOptions& options) : options_(options) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
+    options_.progress(s.iteration, options_.max_iterations, s.cost);
+    return ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  const CalibrationOptions& options_;
+};
+
 }  // namespace
 
 bool CalibrationOptions::IsValid(const Skeleton& skeleton, std::string* why) const {
@@ -283,6 +296,8 @@ CalibrationResult Calibrate(const Skeleton& skeleton, const SkeletonGeometry& ba
   solver_options.parameter_tolerance = options.parameter_tolerance;
   solver_options.num_threads = options.threads;
   solver_options.logging_type = ceres::SILENT;
+  ProgressCallback progress(options);
+  if (options.progress) solver_options.callbacks.push_back(&progress);
   ceres::Solver::Summary summary;
   ceres::Solve(solver_options, &problem, &summary);
 

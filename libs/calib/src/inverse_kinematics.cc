@@ -1,6 +1,7 @@
 #include "motid/calib/inverse_kinematics.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -313,6 +314,7 @@ IkResult SolveIkTrial(const Skeleton& skeleton, const SkeletonGeometry& geometry
     if (objective.marker_weights[m] > 0.0)
       for (int j : skeleton.path(skeleton.marker_link(m))) ++body_markers[j];
 
+  std::atomic<int> frames_done{0};
   const auto solve_chunk = [&](int first, int last) {
     SkeletonWorkspace ws(skeleton);
     IkBuffers buffers(skeleton.nv());
@@ -340,6 +342,7 @@ IkResult SolveIkTrial(const Skeleton& skeleton, const SkeletonGeometry& geometry
         if (body_markers[i] > 0 &&
             observed[i] < std::min(options.min_markers_per_body, body_markers[i]))
           result.underdetermined_bodies[f].push_back(skeleton.model().link(i).name);
+      if (options.progress) options.progress(++frames_done, F);
     }
   };
 

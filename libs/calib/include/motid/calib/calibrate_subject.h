@@ -51,6 +51,9 @@ struct CalibrateSubjectOptions {
   VectorX static_weights, motion_weights;  ///< per marker of the skeleton
   /// Called with progress lines; may be empty.
   std::function<void(const std::string&)> progress;
+  /// Called after every iteration of the calibration with (iteration, max_iterations, cost);
+  /// may be empty. The inverse kinematics reports its frames through ik.progress.
+  std::function<void(int, int, double)> calibration_progress;
 
   bool IsValid(const Skeleton& skeleton, std::string* error) const;
 };

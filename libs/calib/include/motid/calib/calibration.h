@@ -3,6 +3,7 @@
 // nonlinear least-squares problem solved with Ceres, with analytical Jacobians.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,8 @@ struct CalibrationOptions {
   double gradient_tolerance = 1e-12;
   double parameter_tolerance = 1e-12;
   int threads = 1;
+  /// Called after every iteration with (iteration, max_iterations, Ceres' cost); may be empty.
+  std::function<void(int, int, double)> progress;
 
   /// False, with the reason in `why`, for inconsistent sizes, bounds or priors.
   bool IsValid(const Skeleton& skeleton, std::string* why) const;

@@ -3,6 +3,8 @@
 // loss, warm-started from the previous frame and run in parallel over chunks of frames.
 #pragma once
 
+#include <functional>
+
 #include <string>
 #include <vector>
 
@@ -45,6 +47,9 @@ struct IkOptions {
   /// A body is reported in a frame when fewer markers on it and its descendants are observed
   /// than min(this, the number of weighted markers there).
   int min_markers_per_body = 3;
+  /// Called after every frame with (frames done, frames in all), possibly from several threads
+  /// at once; may be empty.
+  std::function<void(int, int)> progress;
 };
 
 /// Per frame and marker results of a trial.
