@@ -20,6 +20,7 @@
 #include "motid/cmtm/kinematics.h"
 #include "motid/io/marker_set.h"
 #include "motid/io/marker_trajectories.h"
+#include "motid/io/number_format.h"
 #include "motid/io/trc.h"
 #include "motid/model/builders.h"
 #include "motid/model/urdf.h"
@@ -54,7 +55,12 @@ TEST_F(AppTest, OptimizeWritesTrajectorySummaryAndPictures) {
   const RunResult r = Run({"optimize", config.string(), "--out", out.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("motid optimize: solve 1/4"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("iteration 1 cost"), std::string::npos) << r.err;
+  // progress_every: 1 gives a line per iteration, costs with 5 significant digits.
+  const std::size_t line = r.err.find("iteration 1, solve 1/4 stage 1, cost ");
+  ASSERT_NE(line, std::string::npos) << r.err;
+  const std::size_t cost = r.err.find("cost ", line) + 5;
+  const std::string digits = r.err.substr(cost, r.err.find('\n', cost) - cost);
+  EXPECT_EQ(FormatDigits(std::stod(digits), 5), digits);
   const YAML::Node s = YAML::LoadFile((out / "summary.json").string());
   for (const char* key :
        {"target_errors_m", "max_abs_tau_over_limit", "min_link_distance_m", "boundary_max_abs_qd",
