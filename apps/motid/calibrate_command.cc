@@ -35,6 +35,7 @@
 #include "motid/io/marker_trajectories.h"
 #include "motid/io/number_format.h"
 #include "motid/io/opensim_table.h"
+#include "motid/io/trajectory_file.h"
 #include "motid/io/trc.h"
 #include "motid/model/coordinate_names.h"
 #include "motid/model/urdf.h"
@@ -279,7 +280,11 @@ int Run(const CalibrateArgs& args) {
   angles.values = ik.q;
   angles.in_degrees = false;
   WriteOpenSimTable(out / "angles.mot", angles);
-  WriteCsv(out / "angles.csv", angles);
+  SampledTrajectory trajectory;
+  trajectory.names = angles.labels;
+  trajectory.time = angles.time;
+  trajectory.q = angles.values;
+  WriteTrajectory(out / "angles.csv", trajectory);
   {
     std::ostringstream s;
     s << "time,rms_m,max_m,worst_marker,lower_body_rms_m,lower_body_max_m,observed_markers,cost,"

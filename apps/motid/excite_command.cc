@@ -19,6 +19,7 @@
 #include "motid/excite/design_excitation.h"
 #include "motid/io/csv.h"
 #include "motid/io/number_format.h"
+#include "motid/io/trajectory_file.h"
 #include "motid/model/coordinate_names.h"
 #include "motid/viz/plot.h"
 #include "version.h"
@@ -233,8 +234,13 @@ int RunExcite(const ExciteRequest& req) {
                         CoefficientsYaml(req, *r.trajectory, design.params));
     WriteFileAtomically(dir / "baseline_coefficients.yaml",
                         CoefficientsYaml(req, *r.trajectory, design.baseline_params));
-    WriteSamples(dir / "trajectory.csv", names, r.output_times,
-                 {{"q", &r.q}, {"qd", &r.qd}, {"qdd", &r.qdd}});
+    SampledTrajectory trajectory;
+    trajectory.names = names;
+    trajectory.time = r.output_times;
+    trajectory.q = r.q;
+    trajectory.qd = r.qd;
+    trajectory.qdd = r.qdd;
+    WriteTrajectory(dir / "trajectory.csv", trajectory);
     // The model's torques along the trajectory, in the layout `motid identify` reads.
     WriteSamples(dir / "model_torques.csv", names, r.output_times,
                  {{"q", &r.q}, {"qd", &r.qd}, {"tau", &r.tau}});

@@ -23,6 +23,8 @@
 #include "motid/core/progress.h"
 #include "motid/io/csv.h"
 #include "motid/io/number_format.h"
+#include "motid/io/trajectory_file.h"
+#include "motid/model/coordinate_names.h"
 #include "motid/motion/continuation.h"
 #include "motid/spatial/so3.h"
 #include "motid/viz/camera.h"
@@ -210,17 +212,14 @@ void WriteSummary(const OptimizeRequest& req, const MotionProblem& problem,
 void WriteTrajectoryCsv(const std::filesystem::path& path, const Model& model, const VectorX& times,
                         const MatrixX& q, const MatrixX& qd, const MatrixX& qdd,
                         const MatrixX& tau) {
-  TimeTable table;
-  table.time = times;
-  const int nv = model.nv();
-  table.values.resize(times.size(), 4 * nv);
-  const char* prefixes[] = {"q_", "qd_", "qdd_", "tau_"};
-  const MatrixX* blocks[] = {&q, &qd, &qdd, &tau};
-  for (int b = 0; b < 4; ++b) {
-    for (int c = 0; c < nv; ++c) table.labels.push_back(prefixes[b] + CoordinateName(model, c));
-    table.values.middleCols(b * nv, nv) = *blocks[b];
-  }
-  WriteCsv(path, table);
+  SampledTrajectory trajectory;
+  trajectory.names = CoordinateNames(model);
+  trajectory.time = times;
+  trajectory.q = q;
+  trajectory.qd = qd;
+  trajectory.qdd = qdd;
+  trajectory.tau = tau;
+  WriteTrajectory(path, trajectory);
 }
 
 void WritePictures(const OptimizeRequest& req, const MotionProblem& problem, const MatrixX& q,

@@ -23,10 +23,31 @@ std::string LowerExtension(const std::filesystem::path& p) {
   return e;
 }
 
+// A motid trajectory file (trajectory_file.h: q:, qd:, qdd:, tau: columns) as a coordinates
+// table: its q columns under the coordinates' names; a table without such columns as it is.
+TimeTable QColumns(const TimeTable& table) {
+  const auto is_q = [](const std::string& label) { return label.starts_with("q:"); };
+  if (std::none_of(table.labels.begin(), table.labels.end(), is_q)) return table;
+  TimeTable q = table;
+  q.labels.clear();
+  if (!q.in_degrees.known())  // the trajectory file's units are SI: radians
+    q.in_degrees = InDegrees(InDegrees::State::kNo, "a trajectory file (q: columns, radians)");
+  std::vector<int> columns;
+  for (int c = 0; c < table.num_columns(); ++c) {
+    if (!is_q(table.labels[c])) continue;
+    q.labels.push_back(table.labels[c].substr(2));
+    columns.push_back(c);
+  }
+  q.values.resize(table.values.rows(), static_cast<Eigen::Index>(columns.size()));
+  for (std::size_t k = 0; k < columns.size(); ++k)
+    q.values.col(static_cast<Eigen::Index>(k)) = table.values.col(columns[k]);
+  return q;
+}
+
 TimeTable ReadCoordinates(const std::filesystem::path& path) {
   const std::string ext = LowerExtension(path);
   if (ext == ".mot" || ext == ".sto") return ReadOpenSimTable(path);
-  if (ext == ".csv") return ReadCsv(path);
+  if (ext == ".csv") return QColumns(ReadCsv(path));
   throw Error(path.string() + ": coordinates must be a .mot, .sto or .csv file");
 }
 

@@ -109,6 +109,9 @@ JointLogs ReadCsvSignals(const fs::path& path, const Model& model) {
     const std::string kind = colon == std::string::npos ? "" : label.substr(0, colon);
     const std::string joint = colon == std::string::npos ? "" : label.substr(colon + 1);
     const auto it = std::find(joints.begin(), joints.end(), joint);
+    // Accelerations of a trajectory file (trajectory_file.h) are not used: identification
+    // differentiates the filtered positions itself.
+    if (kind == "qdd" && it != joints.end()) continue;
     std::vector<int>* target = kind == "q"     ? &q
                                : kind == "qd"  ? &qd
                                : kind == "tau" ? &tau
@@ -117,7 +120,8 @@ JointLogs ReadCsvSignals(const fs::path& path, const Model& model) {
       std::string list;
       for (const std::string& j : joints) list += (list.empty() ? "" : ", ") + j;
       throw Error(path.string() + ": unknown column '" + label +
-                  "' (expected q:<joint>, qd:<joint> or tau:<joint> for the joints " + list + ")");
+                  "' (expected q:<joint>, qd:<joint>, qdd:<joint> or tau:<joint> for the joints " +
+                  list + ")");
     }
     (*target)[it - joints.begin()] = c;
   }

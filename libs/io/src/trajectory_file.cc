@@ -79,7 +79,7 @@ const char* ToString(TrajectoryQuantity quantity) {
   return "?";
 }
 
-const MatrixX& JointTrajectory::values(TrajectoryQuantity quantity) const {
+const MatrixX& SampledTrajectory::values(TrajectoryQuantity quantity) const {
   switch (quantity) {
     case TrajectoryQuantity::kQd:
       return qd;
@@ -93,11 +93,11 @@ const MatrixX& JointTrajectory::values(TrajectoryQuantity quantity) const {
   return q;
 }
 
-MatrixX& JointTrajectory::values(TrajectoryQuantity quantity) {
+MatrixX& SampledTrajectory::values(TrajectoryQuantity quantity) {
   return const_cast<MatrixX&>(std::as_const(*this).values(quantity));
 }
 
-void JointTrajectory::CheckConsistent(std::string_view context) const {
+void SampledTrajectory::CheckConsistent(std::string_view context) const {
   const std::string where(context);
   std::set<std::string> seen;
   for (const std::string& n : names)
@@ -121,7 +121,7 @@ void JointTrajectory::CheckConsistent(std::string_view context) const {
   }
 }
 
-JointTrajectory ReadTrajectory(std::istream& in, std::string_view name,
+SampledTrajectory ReadTrajectory(std::istream& in, std::string_view name,
                                const TrajectoryReadOptions& options) {
   std::ostringstream buffer;
   buffer << in.rdbuf();
@@ -133,7 +133,7 @@ JointTrajectory ReadTrajectory(std::istream& in, std::string_view name,
   const long long label_line = lines.empty() ? 1 : lines[0];
 
   const std::set<std::string> known(options.names.begin(), options.names.end());
-  JointTrajectory t;
+  SampledTrajectory t;
   t.names = options.names;
   t.time = table.time;
   t.metadata = table.metadata;
@@ -197,14 +197,14 @@ JointTrajectory ReadTrajectory(std::istream& in, std::string_view name,
   return t;
 }
 
-JointTrajectory ReadTrajectory(const std::filesystem::path& path,
+SampledTrajectory ReadTrajectory(const std::filesystem::path& path,
                                const TrajectoryReadOptions& options) {
   std::ifstream in;
   internal::OpenForReading(path, &in);
   return ReadTrajectory(in, internal::DisplayName(path), options);
 }
 
-void WriteTrajectory(std::ostream& out, const JointTrajectory& trajectory) {
+void WriteTrajectory(std::ostream& out, const SampledTrajectory& trajectory) {
   trajectory.CheckConsistent("WriteTrajectory");
   TimeTable table;
   table.time = trajectory.time;
@@ -228,7 +228,7 @@ void WriteTrajectory(std::ostream& out, const JointTrajectory& trajectory) {
   WriteCsv(out, table, {.write_comments = !table.metadata.empty()});
 }
 
-void WriteTrajectory(const std::filesystem::path& path, const JointTrajectory& trajectory) {
+void WriteTrajectory(const std::filesystem::path& path, const SampledTrajectory& trajectory) {
   WriteFileAtomically(path, [&](std::ostream& out) { WriteTrajectory(out, trajectory); });
 }
 

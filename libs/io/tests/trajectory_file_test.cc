@@ -12,13 +12,13 @@
 namespace motid {
 namespace {
 
-JointTrajectory Parse(const std::string& text, const TrajectoryReadOptions& options = {}) {
+SampledTrajectory Parse(const std::string& text, const TrajectoryReadOptions& options = {}) {
   std::istringstream in(text);
   return ReadTrajectory(in, "traj.csv", options);
 }
 
-JointTrajectory MakeTrajectory() {
-  JointTrajectory t;
+SampledTrajectory MakeTrajectory() {
+  SampledTrajectory t;
   t.names = {"joint1", "hip_r[0]", "hip_r[1]"};
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-3.0, 3.0);
@@ -35,7 +35,7 @@ JointTrajectory MakeTrajectory() {
 }
 
 TEST(TrajectoryFile, RoundTripsBitForBitWithOneColumnNaming) {
-  const JointTrajectory t = MakeTrajectory();
+  const SampledTrajectory t = MakeTrajectory();
   std::ostringstream out;
   WriteTrajectory(out, t);
   const std::string text = out.str();
@@ -44,7 +44,7 @@ TEST(TrajectoryFile, RoundTripsBitForBitWithOneColumnNaming) {
             "qdd:hip_r[0],qdd:hip_r[1],tau:joint1,tau:hip_r[0],tau:hip_r[1]");
   EXPECT_NE(text.find("\n0.30000000000000004,"), std::string::npos);
   EXPECT_EQ(text.find("inDegrees"), std::string::npos);
-  const JointTrajectory r = Parse(text);
+  const SampledTrajectory r = Parse(text);
   EXPECT_EQ(r.names, t.names);
   EXPECT_EQ(r.time, t.time);
   for (TrajectoryQuantity k : {TrajectoryQuantity::kQ, TrajectoryQuantity::kQd,
@@ -60,15 +60,15 @@ TEST(TrajectoryFile, RoundTripsBitForBitWithOneColumnNaming) {
 
 TEST(TrajectoryFile, ReadsTheLegacySpellingsAndAnyQuantitySubset) {
   // optimize's former columns, and bare names as render used to read.
-  const JointTrajectory a = Parse("time,q_joint1[0],q_joint2\n0,1,2\n0.5,3,4\n");
+  const SampledTrajectory a = Parse("time,q_joint1[0],q_joint2\n0,1,2\n0.5,3,4\n");
   EXPECT_EQ(a.names, (std::vector<std::string>{"joint1[0]", "joint2"}));
   EXPECT_DOUBLE_EQ(a.q(1, 1), 4.0);
   EXPECT_FALSE(a.has(TrajectoryQuantity::kQd));
-  const JointTrajectory b = Parse("t,joint1,joint2,qdd_joint1,qdd_joint2\n0,1,2,3,4\n");
+  const SampledTrajectory b = Parse("t,joint1,joint2,qdd_joint1,qdd_joint2\n0,1,2,3,4\n");
   EXPECT_TRUE(b.has(TrajectoryQuantity::kQdd));
   EXPECT_DOUBLE_EQ(b.qdd(0, 1), 4.0);
   // With the model's names the order is the model's; a coordinate may be named like a prefix.
-  const JointTrajectory c = Parse("time,qd:b,q:b,q_x,qd:q_x\n0,1,2,3,4\n",
+  const SampledTrajectory c = Parse("time,qd:b,q:b,q_x,qd:q_x\n0,1,2,3,4\n",
                                   {.names = {"q_x", "b"}, .required = {TrajectoryQuantity::kQd}});
   EXPECT_EQ(c.names, (std::vector<std::string>{"q_x", "b"}));
   EXPECT_DOUBLE_EQ(c.q(0, 0), 3.0);
@@ -114,7 +114,7 @@ TEST(TrajectoryFile, RejectsWhatCannotBeATrajectoryNamingLineAndColumn) {
 }
 
 TEST(TrajectoryFile, WriterRejectsInconsistentTrajectories) {
-  JointTrajectory t = MakeTrajectory();
+  SampledTrajectory t = MakeTrajectory();
   t.qd.resize(2, 3);
   std::ostringstream out;
   EXPECT_TRUE(testing::ThrowsErrorWith([&] { WriteTrajectory(out, t); }, {"qd is 2 x 3"}));
@@ -128,7 +128,7 @@ TEST(TrajectoryFile, WriterRejectsInconsistentTrajectories) {
 
 TEST(TrajectoryFile, WritesFilesAtomically) {
   testing::ScratchDir dir;
-  const JointTrajectory t = MakeTrajectory();
+  const SampledTrajectory t = MakeTrajectory();
   WriteTrajectory(dir / "trajectory.csv", t);
   EXPECT_EQ(ReadTrajectory(dir / "trajectory.csv").time, t.time);
 }

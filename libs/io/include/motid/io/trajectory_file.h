@@ -34,9 +34,10 @@ enum class TrajectoryQuantity { kQ, kQd, kQdd, kTau };
 /// "q", "qd", "qdd" or "tau".
 const char* ToString(TrajectoryQuantity quantity);
 
-/// Joint trajectories sampled at R times for N coordinates. A quantity that is absent has zero
+/// Joint trajectories sampled at R times for N coordinates (the contents of a trajectory file;
+/// the continuous trajectories of libs/bspline are JointTrajectory). A quantity that is absent has zero
 /// columns; a present one has R x N values. NaN marks a missing sample.
-struct JointTrajectory {
+struct SampledTrajectory {
   std::vector<std::string> names;  ///< N coordinate names (e.g. "joint1", "hip_r[0]")
   VectorX time;                    ///< R sample times [s], strictly increasing
   MatrixX q, qd, qdd, tau;         ///< R x N each, or R x 0 (absent)
@@ -68,19 +69,19 @@ struct TrajectoryReadOptions {
 /// @throws motid::Error naming the file and line (or column) at fault: no time column, an unknown
 /// or repeated column, a quantity given for some coordinates only, a required quantity missing,
 /// time not strictly increasing, non-numeric cells.
-JointTrajectory ReadTrajectory(const std::filesystem::path& path,
+SampledTrajectory ReadTrajectory(const std::filesystem::path& path,
                                const TrajectoryReadOptions& options = {});
 
 /// As above, from a stream; `name` is used in messages.
-JointTrajectory ReadTrajectory(std::istream& in, std::string_view name,
+SampledTrajectory ReadTrajectory(std::istream& in, std::string_view name,
                                const TrajectoryReadOptions& options = {});
 
 /// Writes `trajectory` in the layout above, atomically.
 /// @throws motid::Error if it is inconsistent (CheckConsistent), a name holds a comma, quote,
 /// line break or blanks around it, a value is infinite, or on I/O failure.
-void WriteTrajectory(const std::filesystem::path& path, const JointTrajectory& trajectory);
+void WriteTrajectory(const std::filesystem::path& path, const SampledTrajectory& trajectory);
 
 /// As above, to a stream.
-void WriteTrajectory(std::ostream& out, const JointTrajectory& trajectory);
+void WriteTrajectory(std::ostream& out, const SampledTrajectory& trajectory);
 
 }  // namespace motid
