@@ -45,6 +45,20 @@ add_test(NAME include_graph_checker
                  "${CMAKE_CURRENT_SOURCE_DIR}/include_graph/check_include_graph_test.py"
                  "${PROJECT_SOURCE_DIR}/tools/check_include_graph")
 
+# Every `motid ...` command of README.md and docs/*.md (tests/docs/doc_commands.py): synopsis lines
+# against --help, the examples run from the repository root; long runs shortened, and run as
+# written under the `slow` label.
+if(TARGET motid)
+  add_test(NAME docs_commands
+           COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_commands.py"
+                   --motid "$<TARGET_FILE:motid>" --root "${PROJECT_SOURCE_DIR}")
+  set_tests_properties(docs_commands PROPERTIES LABELS docs TIMEOUT 1200)
+  add_test(NAME docs_commands_full
+           COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_commands.py"
+                   --motid "$<TARGET_FILE:motid>" --root "${PROJECT_SOURCE_DIR}" --full)
+  set_tests_properties(docs_commands_full PROPERTIES LABELS slow TIMEOUT 7200)
+endif()
+
 add_test(NAME install_consumer
   COMMAND "${CMAKE_COMMAND}"
           "-DMOTID_BUILD_DIR=${PROJECT_BINARY_DIR}"

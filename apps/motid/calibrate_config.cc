@@ -206,9 +206,10 @@ CalibrateRequest ReadCalibrateRequest(const CalibrateArgs& args) {
   CalibrateRequest r;
   for (const char* key : {"model", "marker_set", "motion"})
     if (!root[key]) throw Error(config.path() + ": missing key '" + std::string(key) + "'");
-  r.model = LoadModel(in.Path(root["model"], "model").string(), in.Where(root["model"], "model"));
+  r.model = in.LoadModelAt(root["model"], "model");
+  const std::filesystem::path marker_set = in.Path(root["marker_set"], "marker_set");
   try {
-    r.markers = ReadMarkerSet(in.Path(root["marker_set"], "marker_set"));
+    r.markers = ReadMarkerSet(marker_set);
   } catch (const Error& e) {
     throw Error(in.Where(root["marker_set"], "marker_set") + ": " + e.what());
   }

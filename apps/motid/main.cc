@@ -23,7 +23,7 @@ namespace {
 
 // The subcommand registry: a new subcommand adds its file and one line here.
 constexpr Subcommand kSubcommands[] = {
-    {"eval", "kinematics and dynamics of a built-in model at one state (q, qd, qdd)",
+    {"eval", "kinematics and dynamics of a model (URDF or built-in) at one state (q, qd, qdd)",
      &AddEvalCommand},
     {"convert", "marker and trajectory files between C3D, TRC, MOT/STO and CSV, by extension",
      &AddConvertCommand},

@@ -222,8 +222,11 @@ void WriteTrajectoryCsv(const std::filesystem::path& path, const Model& model, c
   WriteTrajectory(path, trajectory);
 }
 
-void WritePictures(const OptimizeRequest& req, const MotionProblem& problem, const MatrixX& q,
-                   const MatrixX& tau, const std::filesystem::path& dir) {
+/// Returns the names of the torque plots of single joints it wrote.
+std::vector<std::string> WritePictures(const OptimizeRequest& req, const MotionProblem& problem,
+                                       const MatrixX& q, const MatrixX& tau,
+                                       const std::filesystem::path& dir) {
+  std::vector<std::string> joint_plots;
   const Model& model = req.model;
   const VectorX& times = problem.times();
   const Eigen::Index K = times.size();
@@ -292,12 +295,13 @@ void WritePictures(const OptimizeRequest& req, const MotionProblem& problem, con
       panel.options.reference_lines.push_back({-limit, "-limit"});
     }
     if (std::find(joints.begin(), joints.end(), i) != joints.end()) {
-      WritePlot((dir / ("torque_" + link.joint_name + ".png")).string(), panel.series,
-                panel.options);
+      joint_plots.push_back("torque_" + link.joint_name + ".png");
+      WritePlot((dir / joint_plots.back()).string(), panel.series, panel.options);
     }
     panels.push_back(std::move(panel));
   }
   WritePlotGrid((dir / "torques.png").string(), panels, 2, "joint torques");
+  return joint_plots;
 }
 
 void WriteResults(const OptimizeRequest& req, const MotionProblem& problem,
@@ -317,12 +321,11 @@ void WriteResults(const OptimizeRequest& req, const MotionProblem& problem,
   for (int j = 0; j < model.nv(); ++j) coefficients.labels.push_back(CoordinateName(model, j));
   coefficients.values = c;
   WriteCsv(dir / "coefficients.csv", coefficients);
-  WritePictures(req, problem, q, tau, dir);
+  std::string files = "trajectory.csv, coefficients.csv, snapshots.png, ";
+  for (const std::string& plot : WritePictures(req, problem, q, tau, dir))
+    files.append(plot).append(", ");
   WriteFileAtomically(dir / "summary.json", summary_json);
-  Progress(kName,
-           "wrote trajectory.csv, coefficients.csv, snapshots.png, torques.png and "
-           "summary.json in " +
-               dir.string());
+  Progress(kName, "wrote " + files + "torques.png and summary.json in " + dir.string());
 }
 
 }  // namespace

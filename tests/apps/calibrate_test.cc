@@ -148,6 +148,20 @@ TEST_F(AppTest, CalibrateBadInputIsNamed) {
   c.replace(c.find("links: [pelvis"), 14, "links: [pelvic");
   ExpectBadInput(Run({"calibrate", WriteConfig("f.yaml", c).string()}),
                  {"geometry.scale.links", "pelvic"});
+  // A built-in model is a model (docs/calibration.md): the markers of gait2354 are not on its
+  // links, and that is the error, named once.
+  c = mocap.Config();
+  c.replace(c.find("model: "), c.find('\n') - c.find("model: "), "model: humanoid");
+  const RunResult h = Run({"calibrate", WriteConfig("h.yaml", c).string()});
+  ExpectBadInput(h, {"humanoid"});
+  EXPECT_EQ(h.err.find("no such file"), std::string::npos) << h.err;
+  // An absent marker set is named once.
+  c = mocap.Config();
+  c.replace(c.find("marker_set: "), c.find('\n', c.find("marker_set: ")) - c.find("marker_set: "),
+            "marker_set: absent.yaml");
+  const RunResult m = Run({"calibrate", WriteConfig("m.yaml", c).string()});
+  ExpectBadInput(m, {"marker_set", "absent.yaml"});
+  EXPECT_EQ(m.err.find("marker_set: "), m.err.rfind("marker_set: ")) << m.err;
 }
 
 TEST_F(AppTest, CalibrateSubject01BeatsOpenSim) {

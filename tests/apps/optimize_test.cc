@@ -80,8 +80,8 @@ TEST_F(AppTest, OptimizeWritesTrajectorySummaryAndPictures) {
   std::string header;
   std::getline(csv, header);
   EXPECT_EQ(header,
-            "time,q_joint1,q_joint2,qd_joint1,qd_joint2,qdd_joint1,qdd_joint2,tau_joint1,"
-            "tau_joint2");
+            "time,q:joint1,q:joint2,qd:joint1,qd:joint2,qdd:joint1,qdd:joint2,tau:joint1,"
+            "tau:joint2");
   const Model model = MakeSerialRevoluteChain(2);
   Data data(model);
   int rows = 0;
@@ -100,6 +100,11 @@ TEST_F(AppTest, OptimizeWritesTrajectorySummaryAndPictures) {
   EXPECT_LT(max_tau_error, 1e-9);
   EXPECT_NEAR(q_at_via, 0.6, 1e-3);
   EXPECT_EQ(s["target_errors_m"].size(), 0u);  // joint targets are not point targets
+  // The last line names every file written.
+  EXPECT_NE(r.err.find("wrote trajectory.csv, coefficients.csv, snapshots.png, torque_joint1.png, "
+                       "torques.png and summary.json in "),
+            std::string::npos)
+      << r.err;
   for (const char* png : {"snapshots.png", "torques.png", "torque_joint1.png"}) {
     const std::string bytes = ReadFile(out / png);
     EXPECT_EQ(bytes.substr(1, 3), "PNG") << png;
