@@ -59,6 +59,11 @@ if(TARGET motid)
   set_tests_properties(docs_commands_full PROPERTIES LABELS slow TIMEOUT 7200)
 endif()
 
+# Every plot axis of the commands and libraries names its quantity and unit.
+add_test(NAME plot_axis_units
+         COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/plot_units/check_plot_units.py"
+                 "${PROJECT_SOURCE_DIR}")
+
 add_test(NAME install_consumer
   COMMAND "${CMAKE_COMMAND}"
           "-DMOTID_BUILD_DIR=${PROJECT_BINARY_DIR}"

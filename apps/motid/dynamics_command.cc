@@ -65,7 +65,7 @@ PlotOptions Options(std::string title, std::string y_label) {
   PlotOptions o;
   o.title = std::move(title);
   o.x_label = "time [s]";
-  o.y_label = std::move(y_label);
+  o.y_label = std::move(y_label);  // units: the callers pass "moment [N m]", "force [N]"
   return o;
 }
 

@@ -21,6 +21,7 @@
 #include "motid/io/number_format.h"
 #include "motid/io/trajectory_file.h"
 #include "motid/model/coordinate_names.h"
+#include "motid/viz/axis_labels.h"
 #include "motid/viz/plot.h"
 #include "version.h"
 
@@ -89,7 +90,8 @@ void WritePlots(const fs::path& dir, const ExciteRequest& req, const VectorX& ti
   const std::vector<std::string> names = CoordinateNames(req.model);
   const std::vector<double> x(times.data(), times.data() + times.size());
   const char* file[] = {"positions.png", "velocities.png", "torques.png"};
-  const char* what[] = {"position [rad]", "velocity [rad/s]", "torque [N m]"};
+  const JointQuantity what[] = {JointQuantity::kPosition, JointQuantity::kVelocity,
+                                JointQuantity::kTorque};
   const char* title[] = {"joint positions", "joint velocities", "joint torques"};
   for (int kind = 0; kind < 3; ++kind) {
     std::vector<PlotPanel> panels;
@@ -97,7 +99,7 @@ void WritePlots(const fs::path& dir, const ExciteRequest& req, const VectorX& ti
       PlotPanel panel;
       panel.options.title = names[j];
       panel.options.x_label = "time [s]";
-      panel.options.y_label = what[kind];
+      panel.options.y_label = JointQuantityLabel(req.model, static_cast<int>(j), what[kind]);
       panel.options.width = 640;
       panel.options.height = 380;
       for (int s = 0; s < 2; ++s) {

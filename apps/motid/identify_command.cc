@@ -24,6 +24,7 @@
 #include "motid/io/csv.h"
 #include "motid/model/coordinate_names.h"
 #include "motid/model/urdf.h"
+#include "motid/viz/axis_labels.h"
 #include "motid/viz/plot.h"
 #include "parameters_config.h"
 #include "version.h"
@@ -45,7 +46,8 @@ std::string Quote(const std::string& s) {
 }
 
 void WriteTorquePlot(const fs::path& path, const std::string& title, const ProcessedLogs& d,
-                     const VectorX& predicted, const std::vector<std::string>& joints) {
+                     const VectorX& predicted, const std::vector<std::string>& joints,
+                     const Model& robot) {
   const int nv = static_cast<int>(joints.size());
   std::vector<PlotPanel> panels;
   // At most ~2000 points per curve keep the picture readable.
@@ -66,8 +68,8 @@ void WriteTorquePlot(const fs::path& path, const std::string& title, const Proce
     }
     panel.series = {measured, model};
     panel.options.title = joints[j];
-    panel.options.x_label = "t [s]";
-    panel.options.y_label = "tau";
+    panel.options.x_label = AxisLabel("time", "s");
+    panel.options.y_label = JointQuantityLabel(robot, j, JointQuantity::kTorque);
     panel.options.width = 600;
     panel.options.height = 300;
     panels.push_back(panel);
@@ -218,11 +220,11 @@ int RunIdentify(const IdentifyRequest& request, std::ostream& out) {
     WriteFileAtomically(dir / "report.json", json_text.str());
     try {
       WriteTorquePlot(dir / "torques.png", "training: measured and predicted torques", train,
-                      fit.predicted, joints);
+                      fit.predicted, joints, model);
       if (has_validation)
         WriteTorquePlot(dir / "validation_torques.png",
                         "validation: measured and predicted torques", valid, fit_valid.predicted,
-                        joints);
+                        joints, model);
     } catch (const Error& e) {
       throw std::runtime_error(e.what());
     }

@@ -536,8 +536,10 @@ int RunPlot(const Request& r) {
   }
   PlotOptions o;
   o.title = std::filesystem::path(r.plot_path).filename().string();
-  o.x_label = t.time_label == "time" ? "time [s]" : t.time_label;
-  o.y_label = t.in_degrees ? "value (angles in deg)" : "value";
+  o.x_label =
+      t.time_label == "time" ? AxisLabel("time", "s") : AxisLabel(t.time_label, "the file's units");
+  o.y_label =
+      AxisLabel("value", t.in_degrees ? "the file's units, angles in deg" : "the file's units");
   o.width = r.width;
   o.height = r.height;
   WritePlot(r.output, series, o);
