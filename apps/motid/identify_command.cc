@@ -22,6 +22,7 @@
 #include "motid/ident/identify_summary.h"
 #include "motid/ident/signal.h"
 #include "motid/io/csv.h"
+#include "motid/io/number_format.h"
 #include "motid/model/coordinate_names.h"
 #include "motid/model/urdf.h"
 #include "motid/viz/axis_labels.h"
@@ -139,20 +140,27 @@ int RunIdentify(const IdentifyRequest& request, std::ostream& out) {
   out << "model " << model.name() << ": nv = " << nv << ", " << p << " standard and " << r
       << " base parameters, method " << method_name << "\n";
   out << "training: " << train.t.size() << " samples; condition number "
-      << FormatShortest(ls.condition_number) << "; relative error " << std::setprecision(4)
-      << fit.relative_error << "\n";
-  out << std::left << std::setw(24) << "joint" << std::right << std::setw(14) << "rms tau"
-      << std::setw(14) << "rms residual" << (has_validation ? "  validation rms" : "") << "\n";
+      << FormatDigits(ls.condition_number, 4) << "; relative error "
+      << FormatDigits(fit.relative_error, 4) << "\n";
+  bool any_translation = false;
+  for (int j = 0; j < nv; ++j) any_translation = any_translation || IsTranslation(model, j);
+  const std::string unit = any_translation ? "N m or N" : "N m";
+  std::vector<TableColumn> columns = {{"rms tau", unit, 4}, {"rms residual", unit, 4}};
+  if (has_validation) columns.push_back({"validation rms", unit, 4});
+  MatrixX rms(nv, static_cast<Eigen::Index>(columns.size()));
   for (int j = 0; j < nv; ++j) {
-    out << std::left << std::setw(24) << joints[j] << std::right << std::setw(14)
-        << ls.rms_measured[j] << std::setw(14) << fit.rms_residual[j];
-    if (has_validation) out << std::setw(16) << fit_valid.rms_residual[j];
-    out << "\n";
+    rms(j, 0) = ls.rms_measured[j];
+    rms(j, 1) = fit.rms_residual[j];
+    if (has_validation) rms(j, 2) = fit_valid.rms_residual[j];
   }
-  out << "\nbase parameters (value, %sigma, combination)\n";
+  out << FormatTable("joint", joints, columns, rms);
+  out << "\nbase parameters (SI units: kg, kg m, kg m^2; friction N m s/rad and N m; rotor inertia "
+         "kg m^2)\n";
+  out << std::setw(5) << "index" << std::setw(12) << "value" << std::setw(11) << "sigma [%]"
+      << "  combination\n";
   for (int k = 0; k < r; ++k)
-    out << std::setw(4) << k + 1 << std::setw(14) << beta[k] << std::setw(10)
-        << ls.relative_std_percent[k] << "  " << base.expressions[k] << "\n";
+    out << std::setw(5) << k + 1 << std::setw(12) << FormatDigits(beta[k], 5) << std::setw(11)
+        << FormatDigits(ls.relative_std_percent[k], 3) << "  " << base.expressions[k] << "\n";
   out.flush();
   if (!out) throw std::runtime_error("cannot write the report to standard output");
 
