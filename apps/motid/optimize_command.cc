@@ -244,8 +244,12 @@ std::vector<std::string> WritePictures(const OptimizeRequest& req, const MotionP
   std::vector<VectorX> all(K), snapshots;
   for (Eigen::Index k = 0; k < K; ++k) all[k] = q.row(k).transpose();
   const int n = req.output.num_snapshots;
-  for (int i = 0; i < n; ++i)
-    snapshots.push_back(all[static_cast<size_t>(std::lround(double(i) * (K - 1) / (n - 1)))]);
+  SnapshotOptions so;
+  for (int i = 0; i < n; ++i) {
+    const auto k = static_cast<Eigen::Index>(std::lround(double(i) * (K - 1) / (n - 1)));
+    snapshots.push_back(all[static_cast<size_t>(k)]);
+    so.times.push_back(times[k]);
+  }
   std::vector<Vector3> path;
   Data data(model);
   for (Eigen::Index k = 0; k < K; k += std::max<Eigen::Index>(1, K / 400)) {
@@ -255,8 +259,8 @@ std::vector<std::string> WritePictures(const OptimizeRequest& req, const MotionP
   BoundingBox box = LinkOriginsBox(model, snapshots);
   for (const Vector3& p : targets) box.Extend(p);
   const Camera camera = FrameBox(box, req.output.framing);
-  SnapshotOptions so;
   so.render.draw_ground = false;
+  so.render.title = "motion snapshots, end-effector path and targets";
   Image image;
   RenderMotionSnapshots(model, snapshots, path, targets, camera, so, &image);
   WritePng((dir / "snapshots.png").string(), image);
