@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Runs every `motid ...` command shown in the code blocks of README.md and docs/*.md.
+"""Runs every `motid ...` command shown in the code blocks of README.md and docs/*.md (not in
+```text blocks, which show what a command prints).
 
 Usage: doc_commands.py --motid PATH --root SOURCE_DIR [--full] [--list]
 
@@ -42,12 +43,14 @@ def extract(root):
         with open(path, encoding="utf-8") as f:
             lines = f.read().split("\n")
         in_block = False
+        output_block = False  # ```text blocks show what a command prints
         i = 0
         while i < len(lines):
             text = lines[i].strip()
             if text.startswith("```"):
                 in_block = not in_block
-            elif in_block:
+                output_block = in_block and text[3:].strip() == "text"
+            elif in_block and not output_block:
                 words = text.split(maxsplit=1)
                 if words and (words[0] == "motid" or words[0].endswith("/motid")):
                     start = i
