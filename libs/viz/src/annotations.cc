@@ -60,16 +60,28 @@ double DrawScaleBar(const View& view, Canvas* canvas) {
   return length;
 }
 
-void DrawPointLabel(const View& view, const Vector3& p, const std::string& text, Color color,
-                    Canvas* canvas) {
+bool DrawPointLabel(const View& view, const Vector3& p, const std::string& text, Color color,
+                    Canvas* canvas, std::vector<PixelBox>* taken) {
   const Vector3 c = view.ToCamera(p);
-  if (c.z() <= view.near() || text.empty()) return;
+  if (c.z() <= view.near() || text.empty()) return false;
   const Vec2 at = view.ToPixel(c);
   const TextSize t = Canvas::MeasureText(text, kScale, kStroke);
   // Kept inside the image, below the title's band.
   const double x = std::clamp(at.x() - 0.5 * t.width, 4.0, canvas->width() - t.width - 4.0);
   const double y = std::clamp(at.y() - 14.0, 44.0 + t.ascent, canvas->height() - 4.0);
+  if (taken != nullptr) {
+    PixelBox box;  // with a small margin
+    box.left = x - 3.0;
+    box.right = x + t.width + 3.0;
+    box.top = y - t.ascent - 2.0;
+    box.bottom = y + t.descent + 2.0;
+    for (const PixelBox& b : *taken)
+      if (box.left < b.right && b.left < box.right && box.top < b.bottom && b.top < box.bottom)
+        return false;
+    taken->push_back(box);
+  }
   canvas->Text(text, {x, y}, kScale, color, kStroke);
+  return true;
 }
 
 void DrawMarkerLegend(const RenderOptions& o, bool model, bool measured, Canvas* canvas) {

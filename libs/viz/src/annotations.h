@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "canvas.h"
 #include "motid/viz/color.h"
@@ -23,9 +24,11 @@ void DrawWorldAxes(const View& view, const Vector3& origin, double length, Canva
 double DrawScaleBar(const View& view, Canvas* canvas);
 
 /// `text` centred a little above the image point of `p` [m], kept inside the image and below
-/// the title's band (skipped behind the camera).
-void DrawPointLabel(const View& view, const Vector3& p, const std::string& text, Color color,
-                    Canvas* canvas);
+/// the title's band (skipped behind the camera). With `taken` (may be null), the label is also
+/// skipped where it would overlap a box in `taken`, and its box is added when drawn. Returns
+/// whether it was drawn.
+bool DrawPointLabel(const View& view, const Vector3& p, const std::string& text, Color color,
+                    Canvas* canvas, std::vector<PixelBox>* taken = nullptr);
 
 /// A framed legend at the bottom left: a filled dot "model markers" and a cross "measured
 /// markers" in the colours of `o`, for the kinds that are drawn.

@@ -412,9 +412,17 @@ void RenderMotionSnapshots(const Model& model, const std::vector<VectorX>& q_sna
   DrawText(o.text, &canvas);
   if (options.draw_axes) internal::DrawWorldAxes(view, Vector3::Zero(), AxisLength(box), &canvas);
   if (options.draw_scale) internal::DrawScaleBar(view, &canvas);
-  for (std::size_t k = 0; k < options.times.size(); ++k)
+  // Time labels that do not overlap: the first and the last snapshot first, then the others in
+  // time order where there is room.
+  std::vector<PixelBox> taken;
+  const std::size_t num_times = options.times.size();
+  std::vector<std::size_t> label_order;
+  if (num_times > 0) label_order = {0};
+  if (num_times > 1) label_order.push_back(num_times - 1);
+  for (std::size_t k = 1; k + 1 < num_times; ++k) label_order.push_back(k);
+  for (const std::size_t k : label_order)
     internal::DrawPointLabel(view, label_points[k], internal::TimeLabel(options.times[k]),
-                             {60, 60, 60}, &canvas);
+                             {60, 60, 60}, &canvas, &taken);
   internal::DrawTitle(o.title, &canvas);
   *out = canvas.ToImage();
 }

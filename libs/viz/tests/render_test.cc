@@ -221,6 +221,22 @@ TEST(Render, SnapshotsHaveAxesScaleTitleAndTimeLabels) {
   EXPECT_GT(Inked(b, x - 40, y - 30, x + 40, y - 8), Inked(a, x - 40, y - 30, x + 40, y - 8) + 30);
   full.times.pop_back();
   EXPECT_THROW(RenderMotionSnapshots(arm, q, {}, {}, camera, full, &b), Error);
+
+  // Labels that would overlap are left out: five snapshots of one posture show only the first
+  // time, so the picture is the same whatever the later times are.
+  const std::vector<VectorX> still(5, q.back());
+  full.times = {0.0, 0.25, 0.5, 0.75, 1.0};
+  Image c, e;
+  RenderMotionSnapshots(arm, still, {}, {}, camera, full, &c);
+  full.times = {0.0, 9.0, 9.0, 9.0, 9.0};
+  RenderMotionSnapshots(arm, still, {}, {}, camera, full, &e);
+  EXPECT_EQ(c.rgb, e.rgb);
+  // Postures far apart keep every label: more ink above the arm than with one label.
+  full.times = {0.0, 0.25, 0.5, 0.75, 1.0};
+  RenderMotionSnapshots(arm, q, {}, {}, camera, full, &c);
+  full.times = {0.0, 0.0, 0.0, 0.0, 0.0};
+  RenderMotionSnapshots(arm, q, {}, {}, camera, full, &e);
+  EXPECT_NE(c.rgb, e.rgb);
 }
 
 }  // namespace motid
