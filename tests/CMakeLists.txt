@@ -25,6 +25,7 @@ if(TARGET motid)
     SOURCES apps/app_runner.cc apps/command_and_eval_test.cc apps/jacobian_test.cc
             apps/convert_test.cc apps/render_test.cc apps/optimize_test.cc apps/identify_test.cc
             apps/calibrate_test.cc apps/excite_test.cc apps/dynamics_test.cc
+            apps/chaining_test.cc
     DEPS motid::cmtm motid::io motid_simulated_mocap yaml-cpp LABELS app)
   target_compile_definitions(app_test PRIVATE MOTID_APP_PATH="$<TARGET_FILE:motid>"
                                               MOTID_PROJECT_VERSION="${PROJECT_VERSION}")
@@ -43,6 +44,25 @@ add_test(NAME include_graph_checker
          COMMAND Python3::Interpreter
                  "${CMAKE_CURRENT_SOURCE_DIR}/include_graph/check_include_graph_test.py"
                  "${PROJECT_SOURCE_DIR}/tools/check_include_graph")
+
+# Every `motid ...` command of README.md and docs/*.md (tests/docs/doc_commands.py): synopsis lines
+# against --help, the examples run from the repository root; long runs shortened, and run as
+# written under the `slow` label.
+if(TARGET motid)
+  add_test(NAME docs_commands
+           COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_commands.py"
+                   --motid "$<TARGET_FILE:motid>" --root "${PROJECT_SOURCE_DIR}")
+  set_tests_properties(docs_commands PROPERTIES LABELS docs TIMEOUT 1200)
+  add_test(NAME docs_commands_full
+           COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_commands.py"
+                   --motid "$<TARGET_FILE:motid>" --root "${PROJECT_SOURCE_DIR}" --full)
+  set_tests_properties(docs_commands_full PROPERTIES LABELS slow TIMEOUT 7200)
+endif()
+
+# Every plot axis of the commands and libraries names its quantity and unit.
+add_test(NAME plot_axis_units
+         COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/plot_units/check_plot_units.py"
+                 "${PROJECT_SOURCE_DIR}")
 
 add_test(NAME install_consumer
   COMMAND "${CMAKE_COMMAND}"

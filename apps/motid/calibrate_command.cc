@@ -28,12 +28,15 @@
 #include "motid/cmtm/data.h"
 #include "motid/cmtm/kinematics.h"
 #include "motid/core/json_writer.h"
+#include "motid/core/progress.h"
 #include "motid/io/c3d.h"
 #include "motid/io/csv.h"
 #include "motid/io/marker_file.h"
 #include "motid/io/marker_set.h"
 #include "motid/io/marker_trajectories.h"
+#include "motid/io/number_format.h"
 #include "motid/io/opensim_table.h"
+#include "motid/io/trajectory_file.h"
 #include "motid/io/trc.h"
 #include "motid/model/coordinate_names.h"
 #include "motid/model/urdf.h"
@@ -129,7 +132,8 @@ void WriteVideo(const CalibrateRequest& r, const Model& model, const Skeleton& s
 }  // namespace
 
 CalibrateOutcome RunCalibration(const CalibrateRequest& r, int max_frames,
-                                const std::function<void(const std::string&)>& progress) {
+                                const std::function<void(const std::string&)>& progress,
+                                ProgressReporter* reporter) {
   CalibrateOutcome o{Skeleton(r.model, r.markers), {}, {}, {}, {}};
   const Skeleton& skeleton = o.skeleton;
   const int M = skeleton.num_markers();
@@ -160,6 +164,14 @@ CalibrateOutcome RunCalibration(const CalibrateRequest& r, int max_frames,
   options.motion_frames = r.motion.calibration_frames;
   options.motion_weights = r.motion.weights;
   options.progress = progress;
+  if (reporter != nullptr) {
+    options.ik.progress = [reporter](int done, int total) {
+      reporter->Update(done, total, "frames");
+    };
+    options.calibration_progress = [reporter](int iteration, int max, double cost) {
+      reporter->Update(iteration, max, "iterations", "cost " + FormatDigits(cost, 5));
+    };
+  }
   o.result = CalibrateSubject(skeleton, static_trial, motion, options);
   std::vector<bool> lower(M);
   for (int m = 0; m < M; ++m) lower[m] = r.upper_body.count(r.markers.markers[m].name) == 0;
@@ -172,8 +184,11 @@ namespace {
 int Run(const CalibrateArgs& args) {
   CalibrateRequest r = ReadCalibrateRequest(args);
   if (!args.common.out_dir.empty()) PrepareOutputDirectory(args.common.out_dir, "--out");
-  const CalibrateOutcome o =
-      RunCalibration(r, args.max_frames, [](const std::string& line) { Progress(kName, line); });
+  ProgressReporter reporter(&std::cerr, StderrProgressOptions(std::string("motid ").append(kName)));
+  const CalibrateOutcome o = RunCalibration(
+      r, args.max_frames, [&reporter](const std::string& line) { reporter.Message(line); },
+      &reporter);
+  reporter.Finish();
   const Skeleton& skeleton = o.skeleton;
   const MarkerTrial& motion = o.motion;
   const int M = skeleton.num_markers();
@@ -224,7 +239,11 @@ int Run(const CalibrateArgs& args) {
   angles.values = ik.q;
   angles.in_degrees = false;
   WriteOpenSimTable(out / "angles.mot", angles);
-  WriteCsv(out / "angles.csv", angles);
+  SampledTrajectory trajectory;
+  trajectory.names = angles.labels;
+  trajectory.time = angles.time;
+  trajectory.q = angles.values;
+  WriteTrajectory(out / "angles.csv", trajectory);
   {
     std::ostringstream s;
     s << "time,rms_m,max_m,worst_marker,lower_body_rms_m,lower_body_max_m,observed_markers,cost,"

@@ -10,6 +10,7 @@
 #include "motid/calib/calibrate_subject.h"
 #include "motid/calib/calibrate_summary.h"
 #include "motid/calib/skeleton.h"
+#include "motid/core/progress.h"
 
 namespace motid::app {
 
@@ -26,8 +27,11 @@ struct CalibrateOutcome {
 /// Reads the request's trials (the motion cut to its first `max_frames` frames when > 0),
 /// calibrates and solves every motion frame; progress lines go to `progress` (may be empty).
 /// Throws motid::Error for bad trials or options.
+/// With a `reporter`, also the iterations of the calibration and the frames of the inverse
+/// kinematics, throttled.
 CalibrateOutcome RunCalibration(const CalibrateRequest& request, int max_frames,
-                                const std::function<void(const std::string&)>& progress);
+                                const std::function<void(const std::string&)>& progress,
+                                ProgressReporter* reporter = nullptr);
 
 /// Registry entry point: declares the options of `motid calibrate` on `command`.
 SubcommandAction AddCalibrateCommand(CLI::App* command);

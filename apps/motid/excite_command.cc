@@ -4,7 +4,6 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <mutex>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -16,10 +15,14 @@
 #include "motid/bspline/bspline_trajectory.h"
 #include "motid/bspline/fourier_trajectory.h"
 #include "motid/core/json_writer.h"
+#include "motid/core/progress.h"
 #include "motid/excite/design_excitation.h"
 #include "motid/excite/excite_summary.h"
 #include "motid/io/csv.h"
+#include "motid/io/number_format.h"
+#include "motid/io/trajectory_file.h"
 #include "motid/model/coordinate_names.h"
+#include "motid/viz/axis_labels.h"
 #include "motid/viz/plot.h"
 #include "version.h"
 
@@ -88,7 +91,8 @@ void WritePlots(const fs::path& dir, const ExciteRequest& req, const VectorX& ti
   const std::vector<std::string> names = CoordinateNames(req.model);
   const std::vector<double> x(times.data(), times.data() + times.size());
   const char* file[] = {"positions.png", "velocities.png", "torques.png"};
-  const char* what[] = {"position [rad]", "velocity [rad/s]", "torque [N m]"};
+  const JointQuantity what[] = {JointQuantity::kPosition, JointQuantity::kVelocity,
+                                JointQuantity::kTorque};
   const char* title[] = {"joint positions", "joint velocities", "joint torques"};
   for (int kind = 0; kind < 3; ++kind) {
     std::vector<PlotPanel> panels;
@@ -96,7 +100,7 @@ void WritePlots(const fs::path& dir, const ExciteRequest& req, const VectorX& ti
       PlotPanel panel;
       panel.options.title = names[j];
       panel.options.x_label = "time [s]";
-      panel.options.y_label = what[kind];
+      panel.options.y_label = JointQuantityLabel(req.model, static_cast<int>(j), what[kind]);
       panel.options.width = 640;
       panel.options.height = 380;
       for (int s = 0; s < 2; ++s) {
@@ -128,16 +132,20 @@ void WritePlots(const fs::path& dir, const ExciteRequest& req, const VectorX& ti
 int RunExcite(const ExciteRequest& req) {
   const Model& model = req.model;
   DesignExcitationOptions options = req.options;
-  std::mutex mutex;
-  options.design.progress = [&mutex](int start, int stage, int iteration, double cost) {
-    std::lock_guard<std::mutex> lock(mutex);
-    Progress(kName, "start " + std::to_string(start) + " stage " + std::to_string(stage) +
-                        " iteration " + std::to_string(iteration) + ": cost " +
-                        FormatShortest(cost));
+  ProgressReporter reporter(&std::cerr, StderrProgressOptions(std::string("motid ").append(kName)));
+  options.design.candidate_progress = [&reporter](int done, int total) {
+    reporter.Update(done, total, "random feasible candidates");
+  };
+  options.design.progress = [&reporter, max = options.design.max_iterations](
+                                int start, int stage, int iteration, double cost) {
+    reporter.Update(iteration, max, "iterations",
+                    "start " + std::to_string(start) + " stage " + std::to_string(stage) +
+                        ", cost " + FormatDigits(cost, 5));
     return true;
   };
-  options.progress = [](const std::string& line) { Progress(kName, line); };
+  options.progress = [&reporter](const std::string& line) { reporter.Message(line); };
   const DesignExcitationResult r = DesignExcitation(model, options);
+  reporter.Finish();
   const ExcitationDesign& design = r.design;
 
   std::ostringstream out;
@@ -159,8 +167,13 @@ int RunExcite(const ExciteRequest& req) {
                         CoefficientsYaml(req, *r.trajectory, design.params));
     WriteFileAtomically(dir / "baseline_coefficients.yaml",
                         CoefficientsYaml(req, *r.trajectory, design.baseline_params));
-    WriteSamples(dir / "trajectory.csv", names, r.output_times,
-                 {{"q", &r.q}, {"qd", &r.qd}, {"qdd", &r.qdd}});
+    SampledTrajectory trajectory;
+    trajectory.names = names;
+    trajectory.time = r.output_times;
+    trajectory.q = r.q;
+    trajectory.qd = r.qd;
+    trajectory.qdd = r.qdd;
+    WriteTrajectory(dir / "trajectory.csv", trajectory);
     // The model's torques along the trajectory, in the layout `motid identify` reads.
     WriteSamples(dir / "model_torques.csv", names, r.output_times,
                  {{"q", &r.q}, {"qd", &r.qd}, {"tau", &r.tau}});

@@ -22,8 +22,10 @@
 #include "motid/ident/identify_summary.h"
 #include "motid/ident/signal.h"
 #include "motid/io/csv.h"
+#include "motid/io/number_format.h"
 #include "motid/model/coordinate_names.h"
 #include "motid/model/urdf.h"
+#include "motid/viz/axis_labels.h"
 #include "motid/viz/plot.h"
 #include "parameters_config.h"
 #include "version.h"
@@ -45,7 +47,8 @@ std::string Quote(const std::string& s) {
 }
 
 void WriteTorquePlot(const fs::path& path, const std::string& title, const ProcessedLogs& d,
-                     const VectorX& predicted, const std::vector<std::string>& joints) {
+                     const VectorX& predicted, const std::vector<std::string>& joints,
+                     const Model& robot) {
   const int nv = static_cast<int>(joints.size());
   std::vector<PlotPanel> panels;
   // At most ~2000 points per curve keep the picture readable.
@@ -66,8 +69,8 @@ void WriteTorquePlot(const fs::path& path, const std::string& title, const Proce
     }
     panel.series = {measured, model};
     panel.options.title = joints[j];
-    panel.options.x_label = "t [s]";
-    panel.options.y_label = "tau";
+    panel.options.x_label = AxisLabel("time", "s");
+    panel.options.y_label = JointQuantityLabel(robot, j, JointQuantity::kTorque);
     panel.options.width = 600;
     panel.options.height = 300;
     panels.push_back(panel);
@@ -137,20 +140,27 @@ int RunIdentify(const IdentifyRequest& request, std::ostream& out) {
   out << "model " << model.name() << ": nv = " << nv << ", " << p << " standard and " << r
       << " base parameters, method " << method_name << "\n";
   out << "training: " << train.t.size() << " samples; condition number "
-      << FormatShortest(ls.condition_number) << "; relative error " << std::setprecision(4)
-      << fit.relative_error << "\n";
-  out << std::left << std::setw(24) << "joint" << std::right << std::setw(14) << "rms tau"
-      << std::setw(14) << "rms residual" << (has_validation ? "  validation rms" : "") << "\n";
+      << FormatDigits(ls.condition_number, 4) << "; relative error "
+      << FormatDigits(fit.relative_error, 4) << "\n";
+  bool any_translation = false;
+  for (int j = 0; j < nv; ++j) any_translation = any_translation || IsTranslation(model, j);
+  const std::string unit = any_translation ? "N m or N" : "N m";
+  std::vector<TableColumn> columns = {{"rms tau", unit, 4}, {"rms residual", unit, 4}};
+  if (has_validation) columns.push_back({"validation rms", unit, 4});
+  MatrixX rms(nv, static_cast<Eigen::Index>(columns.size()));
   for (int j = 0; j < nv; ++j) {
-    out << std::left << std::setw(24) << joints[j] << std::right << std::setw(14)
-        << ls.rms_measured[j] << std::setw(14) << fit.rms_residual[j];
-    if (has_validation) out << std::setw(16) << fit_valid.rms_residual[j];
-    out << "\n";
+    rms(j, 0) = ls.rms_measured[j];
+    rms(j, 1) = fit.rms_residual[j];
+    if (has_validation) rms(j, 2) = fit_valid.rms_residual[j];
   }
-  out << "\nbase parameters (value, %sigma, combination)\n";
+  out << FormatTable("joint", joints, columns, rms);
+  out << "\nbase parameters (SI units: kg, kg m, kg m^2; friction N m s/rad and N m; rotor inertia "
+         "kg m^2)\n";
+  out << std::setw(5) << "index" << std::setw(12) << "value" << std::setw(11) << "sigma [%]"
+      << "  combination\n";
   for (int k = 0; k < r; ++k)
-    out << std::setw(4) << k + 1 << std::setw(14) << beta[k] << std::setw(10)
-        << ls.relative_std_percent[k] << "  " << base.expressions[k] << "\n";
+    out << std::setw(5) << k + 1 << std::setw(12) << FormatDigits(beta[k], 5) << std::setw(11)
+        << FormatDigits(ls.relative_std_percent[k], 3) << "  " << base.expressions[k] << "\n";
   out.flush();
   if (!out) throw std::runtime_error("cannot write the report to standard output");
 
@@ -175,11 +185,11 @@ int RunIdentify(const IdentifyRequest& request, std::ostream& out) {
     WriteFileAtomically(dir / "report.json", json_text.str());
     try {
       WriteTorquePlot(dir / "torques.png", "training: measured and predicted torques", train,
-                      fit.predicted, joints);
+                      fit.predicted, joints, model);
       if (has_validation)
         WriteTorquePlot(dir / "validation_torques.png",
                         "validation: measured and predicted torques", valid, fit_valid.predicted,
-                        joints);
+                        joints, model);
     } catch (const Error& e) {
       throw std::runtime_error(e.what());
     }

@@ -20,7 +20,11 @@
 #include "motid/cmtm/data.h"
 #include "motid/cmtm/kinematics.h"
 #include "motid/core/json_writer.h"
+#include "motid/core/progress.h"
 #include "motid/io/csv.h"
+#include "motid/io/number_format.h"
+#include "motid/io/trajectory_file.h"
+#include "motid/model/coordinate_names.h"
 #include "motid/motion/continuation.h"
 #include "motid/spatial/so3.h"
 #include "motid/viz/camera.h"
@@ -208,21 +212,21 @@ void WriteSummary(const OptimizeRequest& req, const MotionProblem& problem,
 void WriteTrajectoryCsv(const std::filesystem::path& path, const Model& model, const VectorX& times,
                         const MatrixX& q, const MatrixX& qd, const MatrixX& qdd,
                         const MatrixX& tau) {
-  TimeTable table;
-  table.time = times;
-  const int nv = model.nv();
-  table.values.resize(times.size(), 4 * nv);
-  const char* prefixes[] = {"q_", "qd_", "qdd_", "tau_"};
-  const MatrixX* blocks[] = {&q, &qd, &qdd, &tau};
-  for (int b = 0; b < 4; ++b) {
-    for (int c = 0; c < nv; ++c) table.labels.push_back(prefixes[b] + CoordinateName(model, c));
-    table.values.middleCols(b * nv, nv) = *blocks[b];
-  }
-  WriteCsv(path, table);
+  SampledTrajectory trajectory;
+  trajectory.names = CoordinateNames(model);
+  trajectory.time = times;
+  trajectory.q = q;
+  trajectory.qd = qd;
+  trajectory.qdd = qdd;
+  trajectory.tau = tau;
+  WriteTrajectory(path, trajectory);
 }
 
-void WritePictures(const OptimizeRequest& req, const MotionProblem& problem, const MatrixX& q,
-                   const MatrixX& tau, const std::filesystem::path& dir) {
+/// Returns the names of the torque plots of single joints it wrote.
+std::vector<std::string> WritePictures(const OptimizeRequest& req, const MotionProblem& problem,
+                                       const MatrixX& q, const MatrixX& tau,
+                                       const std::filesystem::path& dir) {
+  std::vector<std::string> joint_plots;
   const Model& model = req.model;
   const VectorX& times = problem.times();
   const Eigen::Index K = times.size();
@@ -240,8 +244,12 @@ void WritePictures(const OptimizeRequest& req, const MotionProblem& problem, con
   std::vector<VectorX> all(K), snapshots;
   for (Eigen::Index k = 0; k < K; ++k) all[k] = q.row(k).transpose();
   const int n = req.output.num_snapshots;
-  for (int i = 0; i < n; ++i)
-    snapshots.push_back(all[static_cast<size_t>(std::lround(double(i) * (K - 1) / (n - 1)))]);
+  SnapshotOptions so;
+  for (int i = 0; i < n; ++i) {
+    const auto k = static_cast<Eigen::Index>(std::lround(double(i) * (K - 1) / (n - 1)));
+    snapshots.push_back(all[static_cast<size_t>(k)]);
+    so.times.push_back(times[k]);
+  }
   std::vector<Vector3> path;
   Data data(model);
   for (Eigen::Index k = 0; k < K; k += std::max<Eigen::Index>(1, K / 400)) {
@@ -251,8 +259,8 @@ void WritePictures(const OptimizeRequest& req, const MotionProblem& problem, con
   BoundingBox box = LinkOriginsBox(model, snapshots);
   for (const Vector3& p : targets) box.Extend(p);
   const Camera camera = FrameBox(box, req.output.framing);
-  SnapshotOptions so;
   so.render.draw_ground = false;
+  so.render.title = "motion snapshots, end-effector path and targets";
   Image image;
   RenderMotionSnapshots(model, snapshots, path, targets, camera, so, &image);
   WritePng((dir / "snapshots.png").string(), image);
@@ -291,12 +299,13 @@ void WritePictures(const OptimizeRequest& req, const MotionProblem& problem, con
       panel.options.reference_lines.push_back({-limit, "-limit"});
     }
     if (std::find(joints.begin(), joints.end(), i) != joints.end()) {
-      WritePlot((dir / ("torque_" + link.joint_name + ".png")).string(), panel.series,
-                panel.options);
+      joint_plots.push_back("torque_" + link.joint_name + ".png");
+      WritePlot((dir / joint_plots.back()).string(), panel.series, panel.options);
     }
     panels.push_back(std::move(panel));
   }
   WritePlotGrid((dir / "torques.png").string(), panels, 2, "joint torques");
+  return joint_plots;
 }
 
 void WriteResults(const OptimizeRequest& req, const MotionProblem& problem,
@@ -316,12 +325,11 @@ void WriteResults(const OptimizeRequest& req, const MotionProblem& problem,
   for (int j = 0; j < model.nv(); ++j) coefficients.labels.push_back(CoordinateName(model, j));
   coefficients.values = c;
   WriteCsv(dir / "coefficients.csv", coefficients);
-  WritePictures(req, problem, q, tau, dir);
+  std::string files = "trajectory.csv, coefficients.csv, snapshots.png, ";
+  for (const std::string& plot : WritePictures(req, problem, q, tau, dir))
+    files.append(plot).append(", ");
   WriteFileAtomically(dir / "summary.json", summary_json);
-  Progress(kName,
-           "wrote trajectory.csv, coefficients.csv, snapshots.png, torques.png and "
-           "summary.json in " +
-               dir.string());
+  Progress(kName, "wrote " + files + "torques.png and summary.json in " + dir.string());
 }
 
 }  // namespace
@@ -344,26 +352,30 @@ int RunOptimize(const OptimizeRequest& req) {
   co.step_solver = req.step_solver;
   co.final_solver = req.final_solver;
   int solve = 0, num_solves = 1;
+  ProgressReporter reporter(&std::cerr, StderrProgressOptions(std::string("motid ").append(kName)));
   co.on_step = [&](int index, int num, int samples) {
     solve = index;
     num_solves = num;
-    Progress(kName, "solve " + std::to_string(index + 1) + "/" + std::to_string(num) + " on " +
-                        std::to_string(samples) + " samples" +
-                        (index + 1 < num ? " (continuation step)" : " (final bounds)"));
+    reporter.Message("solve " + std::to_string(index + 1) + "/" + std::to_string(num) + " on " +
+                     std::to_string(samples) + " samples" +
+                     (index + 1 < num ? " (continuation step)" : " (final bounds)"));
   };
+  // progress_every N > 0: a line every N iterations; 0: throttled (about one a second).
   const auto progress = [&](int stage, int iteration, double cost) {
-    if (req.progress_every > 0 && iteration % req.progress_every == 0) {
-      std::ostringstream line;
-      line << "solve " << solve + 1 << "/" << num_solves << " stage " << stage + 1 << " iteration "
-           << iteration << " cost " << std::setprecision(6) << cost;
-      Progress(kName, line.str());
-    }
+    const std::string detail = "solve " + std::to_string(solve + 1) + "/" +
+                               std::to_string(num_solves) + " stage " + std::to_string(stage + 1) +
+                               ", cost " + FormatDigits(cost, 5);
+    if (req.progress_every <= 0)
+      reporter.Update(iteration, 0, "iterations", detail);
+    else if (iteration % req.progress_every == 0)
+      reporter.Message("iteration " + std::to_string(iteration) + ", " + detail);
     return true;
   };
   co.step_solver.progress = progress;
   co.final_solver.progress = progress;
   const MotionContinuationSummary summary =
       SolveMotionWithContinuation(model, trajectory, times, req.terms, req.problem_options, co, &z);
+  reporter.Finish();
 
   MatrixX q, qd, qdd, tau;
   problem.Sample(z, &q, &qd, &qdd, &tau);
