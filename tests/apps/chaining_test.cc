@@ -83,7 +83,9 @@ class ChainingTest : public AppTest {
     for (TrajectoryQuantity x : {TrajectoryQuantity::kQ, TrajectoryQuantity::kQd,
                                  TrajectoryQuantity::kQdd, TrajectoryQuantity::kTau}) {
       ASSERT_EQ(a.has(x), b.has(x)) << ToString(x);
-      if (a.has(x)) EXPECT_EQ(a.values(x), b.values(x)) << ToString(x);  // bit-equal
+      if (a.has(x)) {
+        EXPECT_EQ(a.values(x), b.values(x)) << ToString(x);  // bit-equal
+      }
     }
   }
 };
