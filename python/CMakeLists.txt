@@ -116,3 +116,5 @@ if(MOTID_BUILD_TESTS)
             -P "${CMAKE_CURRENT_SOURCE_DIR}/tests/run_install_test.cmake")
   set_tests_properties(python_import_installed PROPERTIES LABELS "python;install" TIMEOUT 600)
 endif()
+
+include(batch.cmake)

@@ -22,7 +22,8 @@ add_library(motid_app STATIC
   calibrate_command.cc
   excite_command.cc
   dynamics_config.cc
-  dynamics_command.cc)
+  dynamics_command.cc
+  batch_command.cc)
 target_include_directories(motid_app PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}"
                                             "${CMAKE_CURRENT_BINARY_DIR}/generated")
 target_link_libraries(motid_app PUBLIC

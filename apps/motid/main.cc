@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "batch_command.h"
 #include "calibrate_command.h"
 #include "common.h"
 #include "convert_command.h"
@@ -41,6 +42,8 @@ constexpr Subcommand kSubcommands[] = {
      &AddExciteCommand},
     {"dynamics", "joint moments, powers and root residuals of a measured trial (force plates)",
      &AddDynamicsCommand},
+    {"batch", "many trials at once on Dask distributed, from a YAML manifest (Python package)",
+     &AddBatchCommand},
 };
 
 void PrintError(std::string_view prefix, std::string_view message) {
