@@ -102,7 +102,8 @@ SubcommandAction AddBatchCommand(CLI::App* command) {
   command->add_option("manifest", args->manifest, "the batch manifest (YAML; docs/batch.md)")
       ->required();
   command->add_option("--scheduler", args->scheduler,
-                      "a running Dask scheduler, e.g. tcp://host:8786 (default: a local cluster)");
+                      "a running Dask scheduler: tcp://host:8786 or its --scheduler-file (default: "
+                      "a local cluster)");
   command
       ->add_option("--workers", args->workers,
                    "worker processes of the local cluster (default: one per core)")

@@ -58,10 +58,12 @@ def _lost_record(t, error_class, message, started):
 
 
 def _client(scheduler, workers, retries):
-    """A Dask client of the scheduler at `scheduler`, or of a new local cluster of `workers`
+    """A Dask client of the scheduler at `scheduler` (an address or a scheduler file), or of a new local cluster of `workers`
     processes (one thread each: the pipelines use their own threads where they have them)."""
     import dask
     from distributed import Client, LocalCluster
+    if scheduler and os.path.isfile(scheduler):  # a --scheduler-file of `dask scheduler`
+        return Client(scheduler_file=scheduler, timeout="20s"), None
     if scheduler:
         return Client(scheduler, timeout="20s"), None
     # A trial whose worker dies is given to another worker up to `retries` times.
@@ -98,7 +100,9 @@ def run_batch(manifest, scheduler=None, workers=None, out=None, force=False, str
         try:
             client, cluster = _client(scheduler, workers, m.retries)
         except (OSError, TimeoutError) as e:
-            progress.say(f"error: cannot reach the scheduler at {scheduler}: {e}")
+            if stream is not None:
+                print(f"motid batch: error: cannot reach the scheduler at {scheduler}: {e}",
+                      file=stream)
             return EXIT_FAILED, None
         try:
             n = len(client.scheduler_info().get("workers", {}))
@@ -156,8 +160,8 @@ def main(argv=None):
                      "manifest. See docs/batch.md.")
     parser.add_argument("manifest", help="the batch manifest (YAML)")
     parser.add_argument("--scheduler", metavar="ADDRESS",
-                        help="a running Dask scheduler, e.g. tcp://host:8786 (default: a local "
-                        "cluster)")
+                        help="a running Dask scheduler: its address (tcp://host:8786) or the "
+                        "file of `dask scheduler --scheduler-file` (default: a local cluster)")
     parser.add_argument("--workers", type=int, metavar="N",
                         help="worker processes of the local cluster (default: one per core)")
     parser.add_argument("--out", metavar="DIR", help="the output folder (default: the manifest's "

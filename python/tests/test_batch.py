@@ -122,7 +122,10 @@ def test_eight_trials_one_bad_one_worker_killed(cluster, tmp_path):
 
 def test_results_equal_a_direct_call(cluster, tmp_path):
     path = manifest(tmp_path, grid_step=0.01)
-    code, batch = run_batch(str(path), scheduler=cluster.scheduler_address, stream=None)
+    # The scheduler named by its file, as `dask scheduler --scheduler-file` writes it.
+    scheduler_file = tmp_path / "scheduler.json"
+    scheduler_file.write_text(json.dumps({"address": cluster.scheduler_address}))
+    code, batch = run_batch(str(path), scheduler=str(scheduler_file), stream=None)
     assert code == 1
     trial = next(t for t in batch["trials"] if t["trial"] == "reach_2")
     config = next(t.config for t in motid._batch_manifest.load_manifest(str(path)).trials
