@@ -24,8 +24,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kName = "batch";
-
 struct BatchArgs {
   std::string manifest;
   std::string scheduler;
