@@ -67,9 +67,10 @@ def _client(scheduler, workers, retries):
     if scheduler:
         return Client(scheduler, timeout="20s"), None
     # A trial whose worker dies is given to another worker up to `retries` times.
-    dask.config.set({"distributed.scheduler.allowed-failures": retries})
-    cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1,
-                           processes=True, dashboard_address=None, silence_logs=logging.ERROR)
+    with dask.config.set({"distributed.scheduler.allowed-failures": retries}):
+        cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1,
+                               processes=True, dashboard_address=None,
+                               silence_logs=logging.ERROR)
     return Client(cluster), cluster
 
 

@@ -69,14 +69,16 @@ def running_trial(out):
     return None
 
 
-def test_eight_trials_one_bad_one_worker_killed(cluster, tmp_path):
-    path = manifest(tmp_path, grid_step=0.0005)  # trials of about a second
-    out = tmp_path / "out"
-    pids = worker_pids(cluster.scheduler_address)
+def run_and_kill_a_worker(path, address):
+    """Runs the batch of `path` on the cluster at `address` and kills (SIGKILL) the worker
+    process of the first trial seen running but bad_model; returns (exit status, batch,
+    (killed trial, killed pid))."""
+    out = path.parent / "out"
+    pids = worker_pids(address)
     assert len(pids) == 2
     outcome = {}
     runner = threading.Thread(target=lambda: outcome.update(
-        result=run_batch(str(path), scheduler=cluster.scheduler_address, stream=None)))
+        result=run_batch(str(path), scheduler=address, stream=None)))
     runner.start()
     killed = None
     deadline = time.monotonic() + 300
@@ -88,7 +90,13 @@ def test_eight_trials_one_bad_one_worker_killed(cluster, tmp_path):
         time.sleep(0.01)
     runner.join(300)
     assert killed is not None, "no trial was seen running"
-    code, batch = outcome["result"]
+    return (*outcome["result"], killed)
+
+
+def test_eight_trials_one_bad_one_worker_killed(cluster, tmp_path):
+    path = manifest(tmp_path, grid_step=0.0005)  # trials of about a second
+    out = tmp_path / "out"
+    code, batch, killed = run_and_kill_a_worker(path, cluster.scheduler_address)
 
     assert code == 1  # one trial failed
     records = {r["trial"]: r for r in batch["trials"]}
@@ -118,6 +126,32 @@ def test_eight_trials_one_bad_one_worker_killed(cluster, tmp_path):
             assert int(row["iterations"]) == summary["iterations"]
     assert (out / "batch.png").stat().st_size > 1000
     assert json.loads((out / "batch.json").read_text())["trials_failed"] == 1
+
+
+def test_a_worker_dying_on_every_try_is_recorded(tmp_path):
+    # No second try: the killed worker's trial is lost, recorded as such, and the rest go on.
+    import dask
+    with dask.config.set({"distributed.scheduler.allowed-failures": 0}):
+        c = distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                     dashboard_address=None, silence_logs=logging.ERROR)
+    try:
+        code, batch, killed = run_and_kill_a_worker(manifest(tmp_path, grid_step=0.0005),
+                                                    c.scheduler_address)
+    finally:
+        c.close()
+    assert code == 1
+    records = {r["trial"]: r for r in batch["trials"]}
+    lost = records[killed[0]]
+    assert lost["status"] == "failed" and lost["error_class"] == "worker_lost"
+    assert lost["exit_code"] == 1 and "the worker died" in lost["message"]
+    assert not (tmp_path / "out" / killed[0]).exists()
+    # Trials already queued on the dead worker are lost with it; the others ran to their end.
+    expected = {"bad_model": ("failed", "bad_input")}
+    for name, r in records.items():
+        if r["error_class"] != "worker_lost":
+            assert (r["status"], r["error_class"]) == expected.get(name, ("done", "")), r
+            assert (tmp_path / "out" / name).is_dir() == (r["status"] == "done")
+    assert batch["trials_done"] >= 1 and len(records) == 8
 
 
 def test_results_equal_a_direct_call(cluster, tmp_path):
