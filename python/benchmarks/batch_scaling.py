@@ -46,7 +46,8 @@ def default_manifest(folder):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("manifest", nargs="?")
-    parser.add_argument("--repeat", type=int, default=1, help="batches per cluster size (best)")
+    parser.add_argument("--repeat", type=int, default=1,
+                        help="runs of the direct loop and of each batch; the best is reported")
     args = parser.parse_args()
     logging.getLogger("motid").setLevel(logging.WARNING)
     with tempfile.TemporaryDirectory(prefix="motid-batch-scaling-") as folder:
@@ -57,10 +58,13 @@ def main():
 
         # Direct calls, one after the other in this process (after one call to load the code).
         getattr(motid, m.trials[0].subcommand)(m.trials[0].config)
-        started = time.perf_counter()
-        for t in m.trials:
-            getattr(motid, t.subcommand)(t.config)
-        direct = time.perf_counter() - started
+        direct = None
+        for _ in range(args.repeat):
+            started = time.perf_counter()
+            for t in m.trials:
+                getattr(motid, t.subcommand)(t.config)
+            wall = time.perf_counter() - started
+            direct = wall if direct is None else min(direct, wall)
 
         results = {}
         for workers in (1, 2):
@@ -79,11 +83,11 @@ def main():
                         failed = [r for r in batch["trials"] if r["status"] != "done"]
                         sys.exit(f"batch_scaling: {len(failed)} trials failed: "
                                  f"{failed[0]['message']}")
-                    best = wall if best is None else min(best, wall)
+                    if best is None or wall < best[0]:
+                        best = (wall, sum(r["pipeline_time_s"] for r in batch["trials"]))
             finally:
                 cluster.close()
-            trial_sum = sum(r["pipeline_time_s"] for r in batch["trials"])
-            results[workers] = (startup, best, trial_sum)
+            results[workers] = (startup, *best)
 
         print(f"{n} {m.trials[0].subcommand} trials ({manifest.name}), {os.cpu_count()} cores, "
               f"load average {os.getloadavg()[0]:.1f} at the end")
