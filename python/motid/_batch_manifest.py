@@ -34,7 +34,7 @@ class Trial:
     out: str
     source: str  # the config file or template the trial's config comes from
     fingerprint: str = ""
-    config_text: str = field(default="", repr=False)  # the rendered template, saved with the outputs
+    config_text: str = field(default="", repr=False)  # a rendered template, saved with the outputs
 
 
 @dataclass
@@ -189,7 +189,8 @@ def _resolve_trial(where, index, entry, defaults, base, out_root, available):
     subcommand = get("subcommand")
     if subcommand not in SUBCOMMANDS:
         raise where.error(line_of("subcommand"), what,
-                          f"subcommand: expected one of {', '.join(SUBCOMMANDS)}, got {subcommand!r}")
+                          f"subcommand: expected one of {', '.join(SUBCOMMANDS)}, "
+                          f"got {subcommand!r}")
     if available is not None and subcommand not in available:
         raise where.error(line_of("subcommand"), what, f"subcommand '{subcommand}': " +
                           available_message(subcommand, available))

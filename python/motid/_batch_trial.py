@@ -95,7 +95,8 @@ def _replace_folder(partial, out):
     rename, so `out` is never a mix of two runs) and removed after."""
     old = None
     if os.path.lexists(out):
-        old = f"{os.path.dirname(out)}/{PARTIAL_PREFIX}{os.path.basename(out)}.old-{uuid.uuid4().hex}"
+        parent, base = os.path.split(out)
+        old = f"{parent}/{PARTIAL_PREFIX}{base}.old-{uuid.uuid4().hex}"
         os.rename(out, old)
     os.rename(partial, out)
     if old:

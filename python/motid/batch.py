@@ -58,8 +58,9 @@ def _lost_record(t, error_class, message, started):
 
 
 def _client(scheduler, workers, retries):
-    """A Dask client of the scheduler at `scheduler` (an address or a scheduler file), or of a new local cluster of `workers`
-    processes (one thread each: the pipelines use their own threads where they have them)."""
+    """A Dask client of the scheduler at `scheduler` (an address or a scheduler file), or of a
+    new local cluster of `workers` processes, one thread each (a trial's pipeline has its own
+    threads where it has any)."""
     import dask
     from distributed import Client, LocalCluster
     if scheduler and os.path.isfile(scheduler):  # a --scheduler-file of `dask scheduler`

@@ -32,9 +32,9 @@ def manifest_of(tmp_path, trials, defaults=None):
 
 
 def test_template_is_rendered_with_defaults_and_trial_values(tmp_path):
-    m = load_manifest(manifest_of(tmp_path, [{"name": "a", "substitutions": {"q1": 0.5, "q2": 0.25}},
-                                             {"name": "b", "out": "sub/b", "substitutions":
-                                              {"q1": -1, "q2": 2, "model": "serial5"}}]))
+    m = load_manifest(manifest_of(tmp_path, [
+        {"name": "a", "substitutions": {"q1": 0.5, "q2": 0.25}},
+        {"name": "b", "out": "sub/b", "substitutions": {"q1": -1, "q2": 2, "model": "serial5"}}]))
     assert m.out == str(tmp_path / "out") and m.retries == 2
     a, b = m.trials
     assert a.subcommand == "optimize" and a.source == str(TEMPLATE)
@@ -55,10 +55,10 @@ def test_config_file_trial_and_project_root(tmp_path):
     config.write_text("model: serial3\n")
     template = tmp_path / "configs" / "t.yaml"
     template.write_text("project_root: ../data\nmodel: ${model}\n")
-    m = load_manifest(write_manifest(tmp_path, f"""out: o
+    m = load_manifest(write_manifest(tmp_path, """out: o
 trials:
-  - {{name: file, subcommand: optimize, config: configs/c.yaml}}
-  - {{name: tpl, subcommand: calibrate, template: configs/t.yaml, substitutions: {{model: m.urdf}}}}
+  - {name: file, subcommand: optimize, config: configs/c.yaml}
+  - {name: tpl, subcommand: calibrate, template: configs/t.yaml, substitutions: {model: m.urdf}}
 """))
     assert m.trials[0].config == str(config)
     # A template's project_root is taken relative to the template, as the command takes it
@@ -78,8 +78,8 @@ trials:
     ("out: o\ntrials:\n  - {subcommand: optimize, config: c.yaml}\n",
      ":3: trials[0]: 'name' is required"),
     ("out: o\ntrials:\n  - {name: a, subcommand: optimise, config: c.yaml}\n",
-     ":3: trial 1 'a': subcommand: expected one of calibrate, identify, excite, optimize, dynamics, "
-     "got 'optimise'"),
+     ":3: trial 1 'a': subcommand: expected one of calibrate, identify, excite, optimize, "
+     "dynamics, got 'optimise'"),
     ("out: o\ntrials:\n  - name: a\n    subcommand: optimize\n    confg: c.yaml\n",
      ":5: trial 1 'a': unknown key 'confg'"),
     ("out: o\ntrials:\n  - {name: a, subcommand: optimize}\n",
