@@ -86,6 +86,10 @@ def run_batch(manifest, scheduler=None, workers=None, out=None, force=False, str
     # run is a manifest error. A remote worker's motid may differ; it reports its own.
     available = None if scheduler else trial_lib.available_pipelines()
     m = load_manifest(manifest, out=out, available=available)
+    try:
+        os.makedirs(m.out, exist_ok=True)
+    except OSError as e:
+        raise ManifestError(f"{m.out}: cannot create the batch's folder ({e.strerror})") from None
     progress = _Progress(len(m.trials), stream)
     records = {}
     pending = []
@@ -177,11 +181,24 @@ def main(argv=None):
         parser.error("--workers sizes the local cluster; with --scheduler start the workers "
                      "with `dask worker`")
     try:
+        import distributed  # noqa: F401
+    except ImportError as e:
+        print(f"motid batch: error: the batch runs on Dask distributed, which {sys.executable} "
+              f"cannot import ({e}; Debian: python3-distributed)", file=sys.stderr)
+        return EXIT_FAILED
+    try:
         code, _ = run_batch(args.manifest, scheduler=args.scheduler, workers=args.workers,
                             out=args.out, force=args.force)
     except ManifestError as e:
         print(f"motid batch: error: {e}", file=sys.stderr)
         return EXIT_BAD_MANIFEST
+    except OSError as e:  # the batch's folder or tables cannot be written
+        print(f"motid batch: error: {e}", file=sys.stderr)
+        return EXIT_FAILED
+    except KeyboardInterrupt:
+        print("motid batch: interrupted; the complete trials are kept and a rerun skips them",
+              file=sys.stderr)
+        return 130
     return code
 
 

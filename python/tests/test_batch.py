@@ -195,6 +195,12 @@ def test_motid_batch_runs_the_bundled_example(tmp_path):
     run = subprocess.run([EXE, "batch", str(bad), "--workers", "0"], capture_output=True,
                          text=True, timeout=600)
     assert run.returncode == 2 and "--workers" in run.stderr
+    # An output folder that cannot be made is bad input too, before anything runs.
+    (tmp_path / "file").write_text("")
+    run = subprocess.run([EXE, "batch", str(EXAMPLE), "--out", str(tmp_path / "file" / "x")],
+                         capture_output=True, text=True, timeout=600)
+    assert run.returncode == 2
+    assert f"{tmp_path / 'file' / 'x'}: cannot create the batch's folder" in run.stderr
 
 
 def simulated_identify_run(folder, seed, samples=1200, noise=0.01):
