@@ -1,7 +1,8 @@
-"""The batch runner on a local Dask cluster of 2 worker processes: 8 trials, one with a bad input,
-one worker killed while it runs a trial: 7 done (the killed one again, on a worker that lives),
-1 failed with the pipeline's message, the table complete; `motid batch` on the bundled example,
-its rerun, its exit codes."""
+"""The batch runner on a local Dask cluster of 2 worker processes: 8 trials (reaching motions;
+or calibrations of synthesised mocap and identifications of simulated robot logs), one with a
+bad input, one worker killed while it runs a trial: 7 done (the killed one again, on a worker
+that lives), 1 failed with the pipeline's message, the table complete; `motid batch` on the
+bundled example, its rerun, its exit codes."""
 import csv
 import json
 import logging
@@ -69,9 +70,9 @@ def running_trial(out):
     return None
 
 
-def run_and_kill_a_worker(path, address):
+def run_and_kill_a_worker(path, address, spare="bad_model"):
     """Runs the batch of `path` on the cluster at `address` and kills (SIGKILL) the worker
-    process of the first trial seen running but bad_model; returns (exit status, batch,
+    process of the first trial but `spare` seen running; returns (exit status, batch,
     (killed trial, killed pid))."""
     out = path.parent / "out"
     pids = worker_pids(address)
@@ -84,7 +85,7 @@ def run_and_kill_a_worker(path, address):
     deadline = time.monotonic() + 300
     while killed is None and runner.is_alive() and time.monotonic() < deadline:
         running = running_trial(out)
-        if running and running[1] in pids and running[0] != "bad_model":
+        if running and running[1] in pids and running[0] != spare:
             os.kill(running[1], signal.SIGKILL)
             killed = running
         time.sleep(0.01)
@@ -240,7 +241,8 @@ def simulated_identify_run(folder, seed, samples=1200, noise=0.01):
                     reason="this build of the package has no motid.calibrate / motid.identify")
 def test_calibrate_and_identify_trials(cluster, tmp_path):
     """4 calibrations of the synthesised session of the bundled skeleton and 4 identifications of
-    simulated robot logs, one of which has a NaN: 7 done, 1 failed naming the file and row."""
+    simulated robot logs, one of which has a NaN, with a worker killed during the run: 7 done,
+    1 failed naming the file and row."""
     configs = [simulated_identify_run(tmp_path / f"arm_{seed}", seed) for seed in range(4)]
     run = (tmp_path / "arm_3" / "run.csv")
     lines = run.read_text().splitlines()
@@ -255,12 +257,14 @@ def test_calibrate_and_identify_trials(cluster, tmp_path):
                                   "offset_bound": 0.03}} for n in (5, 10, 15, 20)]
     path = tmp_path / "mixed.yaml"
     path.write_text(json.dumps({"out": "out", "trials": trials}))
-    code, batch = run_batch(str(path), scheduler=cluster.scheduler_address, stream=None)
+    code, batch, killed = run_and_kill_a_worker(path, cluster.scheduler_address, spare="arm_3")
     assert code == 1
     records = {r["trial"]: r for r in batch["trials"]}
+    assert not records[killed[0]]["worker"].endswith(f":{killed[1]}")
     bad = records.pop("arm_3")
     assert bad["status"] == "failed" and bad["error_class"] == "bad_input"
-    assert "run.csv" in bad["message"]
+    assert "run.csv: data row 8" in bad["message"]
+    assert "column 'q:joint3' is missing, NaN or infinite" in bad["message"]
     for name, r in records.items():
         assert r["status"] == "done", r
     for i in range(3):  # the simulated friction is found; the fit is at the noise level
