@@ -14,6 +14,7 @@
 #include "excite_command.h"
 #include "identify_command.h"
 #include "jacobian_command.h"
+#include "motid/core/temporary_files.h"
 #include "optimize_command.h"
 #include "render_command.h"
 #include "version.h"
@@ -52,7 +53,9 @@ int Main(int argc, char** argv) {
                "motid");
   app.set_version_flag("--version", "motid " + std::string(kVersion));
   app.require_subcommand(1);
-  app.footer("Exit status: 0 success, 1 the computation failed, 2 bad input.");
+  app.footer(
+      "Exit status: 0 success, 1 the computation failed, 2 bad input, 128 + N interrupted by "
+      "signal N.");
 
   struct Registered {
     std::string_view name;
@@ -110,4 +113,9 @@ int Main(int argc, char** argv) {
 }  // namespace
 }  // namespace motid::app
 
-int main(int argc, char** argv) { return motid::app::Main(argc, argv); }
+int main(int argc, char** argv) {
+  // SIGINT/SIGTERM remove the temporary files of unfinished outputs and exit 128 + signal;
+  // SIGPIPE is ignored so that a closed stdout does not lose the files of --out.
+  motid::InstallSignalHandlers();
+  return motid::app::Main(argc, argv);
+}

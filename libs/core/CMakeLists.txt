@@ -1,7 +1,8 @@
 # The foundation below every other library: the Error type and its two tiers, atomic file writing.
 # No dependencies but the standard library and Eigen (headers only, for the JSON number arrays).
 motid_add_library(core
-  SOURCES src/atomic_file.cc src/format.cc src/json_writer.cc src/text_file.cc
+  SOURCES src/atomic_file.cc src/format.cc src/json_writer.cc src/temporary_files.cc
+    src/text_file.cc
   PUBLIC_DEPS Eigen3::Eigen)
 
 if(MOTID_BUILD_TESTS)

@@ -11,20 +11,31 @@
 #include <string>
 
 #include "motid/core/error.h"
+#include "motid/core/temporary_files.h"
 
 namespace motid {
 namespace {
 
 std::string ErrnoText() { return std::strerror(errno); }
 
-// Creates a fresh file next to `path` and returns its descriptor; the name goes to `tmp`.
+// Forgets a registered temporary file when the writer is done with it, however it ends.
+struct ForgetOnExit {
+  const std::filesystem::path& path;
+  ~ForgetOnExit() { UnregisterTemporaryFile(path); }
+};
+
+// Creates a fresh file next to `path` and returns its descriptor; the name goes to `tmp`, which is
+// registered (temporary_files.h) until the caller forgets it.
 int CreateTemporary(const std::filesystem::path& path, std::filesystem::path* tmp) {
   const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
   for (int attempt = 0; attempt < 100; ++attempt) {
     *tmp = TemporarySibling(path);
+    // Registered before it exists, so that an interrupt at any point removes it.
+    RegisterTemporaryFile(*tmp);
     // 0666 lets the umask decide the final permissions, as for an ordinary new file.
     const int fd = ::open(tmp->c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd >= 0) return fd;
+    UnregisterTemporaryFile(*tmp);
     if (errno != EEXIST)
       throw ComputationError(path.string() + ": cannot create a temporary file in '" +
                              dir.string() + "': " + ErrnoText());
@@ -61,6 +72,7 @@ void WriteFileAtomically(const std::filesystem::path& path, std::string_view con
   if (path.filename().empty()) throw Error(path.string() + ": not a file name");
   std::filesystem::path tmp;
   const int fd = CreateTemporary(path, &tmp);
+  const ForgetOnExit forget{tmp};
   auto fail = [&](const std::string& what) {
     const std::string cause = ErrnoText();
     ::close(fd);

@@ -6,10 +6,16 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
+
+#include <cerrno>
+#include <csignal>
+#include <cstdlib>
 
 #include <unistd.h>
 
 #include "motid/core/error.h"
+#include "motid/core/temporary_files.h"
 
 namespace motid {
 namespace {
@@ -112,6 +118,87 @@ TEST(AtomicFile, FailuresToWriteAreComputationErrorsAndBadNamesBadInput) {
   WriteFileAtomically(from, "y");
   EXPECT_THROW(ReplaceFile(from, dir / "missing" / "to.txt"), ComputationError);
   EXPECT_FALSE(std::filesystem::exists(from));
+}
+
+// ---- the registry of temporary files and the signal handlers ----
+
+TEST(TemporaryFiles, AtomicWritesLeaveTheRegistryEmpty) {
+  ScratchDir dir;
+  const int before = NumTemporaryFiles();
+  WriteFileAtomically(dir / "a.txt", "contents");
+  EXPECT_EQ(NumTemporaryFiles(), before);
+  EXPECT_THROW(WriteFileAtomically(dir / "missing" / "b.txt", "x"), ComputationError);
+  EXPECT_EQ(NumTemporaryFiles(), before);
+}
+
+TEST(TemporaryFiles, RegisteredFilesAreRemovedAndForgotten) {
+  ScratchDir dir;
+  const std::filesystem::path a = dir / ".a.tmp", b = dir / ".b.tmp";
+  std::ofstream(a) << "a";
+  std::ofstream(b) << "b";
+  const int before = NumTemporaryFiles();
+  {
+    const TemporaryFileGuard guard_a(a);
+    ASSERT_TRUE(RegisterTemporaryFile(b));
+    EXPECT_EQ(NumTemporaryFiles(), before + 2);
+    UnregisterTemporaryFile(b);
+    EXPECT_EQ(NumTemporaryFiles(), before + 1);
+    RemoveTemporaryFiles();
+    EXPECT_FALSE(std::filesystem::exists(a));
+    EXPECT_TRUE(std::filesystem::exists(b));  // forgotten: kept
+  }
+  EXPECT_EQ(NumTemporaryFiles(), before);
+}
+
+TEST(TemporaryFiles, AFullRegistryRefusesAndKeepsWorking) {
+  ScratchDir dir;
+  std::vector<std::filesystem::path> names;
+  const int before = NumTemporaryFiles();
+  int registered = 0;
+  for (int i = 0; i < 100; ++i) {
+    names.push_back(dir / std::string("f").append(std::to_string(i)));
+    registered += RegisterTemporaryFile(names.back()) ? 1 : 0;
+  }
+  EXPECT_EQ(registered, 64 - before);
+  for (const auto& name : names) UnregisterTemporaryFile(name);
+  EXPECT_EQ(NumTemporaryFiles(), before);
+}
+
+// A terminating signal removes the registered files and exits with 128 + the signal number.
+TEST(TemporaryFilesDeathTest, SigtermRemovesTemporaryFilesAndExits143) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  ScratchDir dir;
+  const std::filesystem::path tmp = dir / ".out.tmp-1-0.mp4";
+  EXPECT_EXIT(
+      {
+        InstallSignalHandlers();
+        std::ofstream(tmp) << "half a video";
+        RegisterTemporaryFile(tmp);
+        std::raise(SIGTERM);
+      },
+      ::testing::ExitedWithCode(128 + SIGTERM), "");
+  EXPECT_FALSE(std::filesystem::exists(tmp));
+  EXPECT_EXIT(
+      {
+        InstallSignalHandlers();
+        std::raise(SIGINT);
+      },
+      ::testing::ExitedWithCode(128 + SIGINT), "");
+}
+
+// SIGPIPE is ignored: writing to a pipe nobody reads fails with EPIPE instead of killing.
+TEST(TemporaryFilesDeathTest, SigpipeIsIgnored) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  EXPECT_EXIT(
+      {
+        InstallSignalHandlers();
+        int fds[2];
+        if (::pipe(fds) != 0) std::_Exit(3);
+        ::close(fds[0]);
+        const bool failed = ::write(fds[1], "x", 1) < 0 && errno == EPIPE;
+        std::_Exit(failed ? 7 : 4);
+      },
+      ::testing::ExitedWithCode(7), "");
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 
 #include "motid/core/atomic_file.h"
 #include "motid/core/error.h"
+#include "motid/core/temporary_files.h"
 
 namespace motid {
 
@@ -44,6 +45,7 @@ struct VideoWriter::Impl {
   // Opens a video container at a temporary name; false if no backend accepts it.
   bool OpenVideo(const fs::path& path, int fourcc) {
     temporary = TemporarySibling(path);
+    RegisterTemporaryFile(temporary);  // removed on SIGINT/SIGTERM until it is renamed
     // FFmpeg first; the built-in Motion-JPEG writer as the last resort for AVI. GStreamer is left
     // out: its pipelines vary between installations.
     std::vector<int> backends = {cv::CAP_FFMPEG};
@@ -64,6 +66,7 @@ struct VideoWriter::Impl {
     }
     std::error_code ignored;
     fs::remove(temporary, ignored);
+    UnregisterTemporaryFile(temporary);
     temporary.clear();
     return false;
   }
@@ -169,7 +172,13 @@ void VideoWriter::Close() {
   v.closed = true;
   if (v.format == VideoFormat::kImageSequence) return;
   v.writer.release();
-  ReplaceFile(v.temporary, v.output_path);
+  try {
+    ReplaceFile(v.temporary, v.output_path);
+  } catch (...) {
+    UnregisterTemporaryFile(v.temporary);
+    throw;
+  }
+  UnregisterTemporaryFile(v.temporary);
 }
 
 VideoFormat VideoWriter::format() const { return impl_->format; }
