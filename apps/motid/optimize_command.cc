@@ -182,6 +182,9 @@ void WriteSummary(const OptimizeRequest& req, const MotionProblem& problem,
     json.Member("cost", solve.final_cost);
     json.Key("converged");
     json.Bool(solve.converged);
+    json.Key("iteration_cap_reached");
+    json.Bool(solve.iteration_cap_reached);
+    json.Member("stopped", solve.message);
     json.Member("wall_time_s", solve.wall_time_s);
     json.EndObject();
   }
@@ -422,8 +425,7 @@ SubcommandAction AddOptimizeCommand(CLI::App* command) {
   command
       ->add_option("--threads", args->threads,
                    "override solver.threads: threads of the motion problem's evaluation (0: all)")
-      ->type_name("N")
-      ->check(CLI::NonNegativeNumber);
+      ->type_name("N");
   command->footer(
       "The config sets model, trajectory, grid, terms, solver and output; see "
       "docs/apps.md and data/examples/spherical5.yaml.");

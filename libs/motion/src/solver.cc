@@ -1,10 +1,13 @@
 #include "motid/motion/solver.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include <ceres/gradient_problem.h>
 #include <ceres/gradient_problem_solver.h>
+#include <ceres/types.h>
 #include <Eigen/Cholesky>
 
 #include "motid/core/error.h"
@@ -69,6 +72,7 @@ struct StageResult {
   int iterations = 0;
   double final_cost = 0.0;
   std::string message;
+  bool capped = false;  // stopped by max_iterations
 };
 
 // One penalty stage by Levenberg-Marquardt: steps (H + lambda D) delta = -g on the Gauss-Newton
@@ -139,6 +143,7 @@ StageResult LevenbergMarquardtStage(const MotionProblem& problem, const MotionSo
       }
     }
   }
+  out.capped = out.message == "maximum number of iterations reached";
   return out;
 }
 
@@ -196,6 +201,7 @@ MotionSolverSummary SolveMotion(MotionProblem* problem, const MotionSolverOption
       summary.iterations += r.iterations;
       summary.final_cost = r.final_cost;
       summary.message = r.message;
+      summary.iteration_cap_reached = r.capped;
     } else {
       ceres::GradientProblem gp(new Objective(*problem, options));
       ceres::GradientProblemSolver::Options so;
@@ -210,15 +216,24 @@ MotionSolverSummary SolveMotion(MotionProblem* problem, const MotionSolverOption
       so.callbacks.push_back(&progress);
       ceres::GradientProblemSolver::Summary s;
       ceres::Solve(so, gp, z->data(), &s);
-      summary.iterations += static_cast<int>(s.iterations.size()) - 1;
-      summary.final_cost = s.final_cost;
-      summary.message = s.message;
+      // Ceres' iterations include the starting point (iteration 0); none when it fails before
+      // evaluating, and its final_cost is then -1, not a cost.
+      summary.iterations += std::max(0, static_cast<int>(s.iterations.size()) - 1);
+      summary.final_cost =
+          s.iterations.empty() ? std::numeric_limits<double>::quiet_NaN() : s.final_cost;
+      summary.message = std::string(ceres::TerminationTypeToString(s.termination_type))
+                            .append(": ")
+                            .append(s.message);
+      summary.iteration_cap_reached =
+          s.termination_type == ceres::NO_CONVERGENCE &&
+          static_cast<int>(s.iterations.size()) - 1 >= options.max_iterations;
     }
     summary.stages = stage + 1;
     summary.penalty_weight = rho;
     summary.terms = problem->Report(*z);
     if (Satisfied(*problem, summary.terms, options)) {
-      summary.converged = true;
+      // Within tolerance, but a solve cut off by its iteration cap has not converged.
+      summary.converged = !summary.iteration_cap_reached;
       break;
     }
     rho *= options.penalty_growth;

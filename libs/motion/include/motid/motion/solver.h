@@ -54,13 +54,16 @@ struct MotionSolverOptions {
 };
 
 struct MotionSolverSummary {
-  bool converged = false;  ///< constraints and targets within their tolerances
-  int iterations = 0;      ///< total over stages
+  /// Constraints and targets within their tolerances, and the last stage stopped by a tolerance
+  /// rather than by max_iterations.
+  bool converged = false;
+  bool iteration_cap_reached = false;  ///< the last stage stopped at max_iterations
+  int iterations = 0;                  ///< total over stages
   int stages = 0;
-  double final_cost = 0.0;  ///< objective at the final rho
+  double final_cost = 0.0;  ///< objective at the final rho; NaN if it was never evaluated
   double penalty_weight = 0.0;
   double wall_time_s = 0.0;
-  std::string message;  ///< Ceres' last termination message
+  std::string message;  ///< why the last stage stopped (Ceres' termination type and message)
   std::vector<TermReport> terms;
 };
 
