@@ -176,9 +176,9 @@ int Run(const CalibrateArgs& args) {
   std::optional<MarkerTrial> static_trial;
   if (r.static_trial) static_trial = LoadTrial(*r.static_trial, skeleton, r.marker_map, r.lab_up);
   MarkerTrial motion = LoadTrial(r.motion, skeleton, r.marker_map, r.lab_up);
-  if (args.max_frames > 0 && motion.time.size() > args.max_frames) {
-    motion.time.conservativeResize(args.max_frames);
-    motion.measured.conservativeResize(args.max_frames, Eigen::NoChange);
+  if (r.max_frames > 0 && motion.time.size() > r.max_frames) {
+    motion.time.conservativeResize(r.max_frames);
+    motion.measured.conservativeResize(r.max_frames, Eigen::NoChange);
   }
   Progress(kName, std::to_string(motion.time.size()) + " motion frames, " +
                       std::to_string(motion.matched) + " of " + std::to_string(M) + " markers in " +
@@ -309,7 +309,17 @@ int Run(const CalibrateArgs& args) {
     json.Member("frames", F);
     json.Member("mean_frame_rms_m", Mean(rms));
     json.Member("mean_frame_max_m", Mean(max));
-    json.Member("max_frame_rms_m", *std::max_element(rms.begin(), rms.end()));
+    // The statistics are over the frames with at least one weighted marker observed (a frame
+    // without any has no RMS): max_element over NaNs would depend on where they are.
+    double max_rms = 0.0;
+    int observed_frames = 0;
+    for (double x : rms)
+      if (std::isfinite(x)) {
+        max_rms = std::max(max_rms, x);
+        ++observed_frames;
+      }
+    json.Member("max_frame_rms_m", max_rms);
+    json.Member("frames_with_markers", observed_frames);
     json.Member("mean_lower_body_rms_m", Mean(lower_rms));
     json.Member("mean_lower_body_max_m", Mean(lower_max));
     json.Member("underdetermined_frames", underdetermined_frames);
@@ -384,10 +394,15 @@ int Run(const CalibrateArgs& args) {
 SubcommandAction AddCalibrateCommand(CLI::App* command) {
   auto args = std::make_shared<CalibrateArgs>();
   AddCommonOptions(command, &args->common);
-  command->add_option("--frames", args->max_frames,
-                      "use only the first N frames of the motion's time range (0: all)");
-  command->add_option("--threads", args->threads,
-                      "worker threads of the inverse kinematics (overrides ik.threads)");
+  command
+      ->add_option("--frames", args->max_frames,
+                   "use only the first N frames of the motion's time range (0: all; overrides "
+                   "max_frames)")
+      ->type_name("N");
+  command
+      ->add_option("--threads", args->threads,
+                   "worker threads of the inverse kinematics (overrides ik.threads)")
+      ->type_name("N");
   command->add_flag("--no-video", args->no_video, "skip the skeleton video");
   return [args] { return Run(*args); };
 }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include "motid/io/marker_set.h"
 #include "motid/model/coordinate_names.h"
@@ -31,6 +32,8 @@ VectorX MarkerWeights(const Config& in, const YAML::Node& node, const std::strin
     if (!(w[m] >= 0.0) || !std::isfinite(w[m]))
       throw Error(in.Where(node, key) + ": weight of '" + markers.markers[m].name +
                   "' must be finite and >= 0");
+  if (w.size() > 0 && (w.array() == 0.0).all())
+    throw Error(in.Where(node, key) + ": every marker weight is 0, so no marker is fitted");
   return w;
 }
 
@@ -83,8 +86,11 @@ std::vector<GeometryParameter> ReadGeometry(const Config& in, const YAML::Node& 
                   ": expected uniform or per_axis, got '" + mode + "'");
     double lower = 0.5, upper = 2.0, sigma = kInf;
     bound_sigma(s, "geometry.scale", &lower, &upper, &sigma, false);
-    if (!(lower <= 1.0 && 1.0 <= upper))
-      throw Error(in.Where(s, "geometry.scale") + ": lower <= 1 <= upper is required");
+    if (!(lower > 0.0))
+      throw Error(in.Where(s["lower"], "geometry.scale.lower") +
+                  ": a scale factor must be > 0, got " + FormatShortest(lower));
+    if (!(lower <= 1.0 && 1.0 <= upper && std::isfinite(upper)))
+      throw Error(in.Where(s, "geometry.scale") + ": lower <= 1 <= upper (finite) is required");
     std::vector<int> links;
     const std::vector<std::string> names =
         s["links"] ? in.Strings(s["links"], "geometry.scale.links", true)
@@ -196,13 +202,15 @@ std::vector<GeometryParameter> ReadGeometry(const Config& in, const YAML::Node& 
 
 CalibrateRequest ReadCalibrateRequest(const CalibrateArgs& args) {
   if (args.common.config_path.empty()) throw Error("CONFIG: a config file is required");
-  const Config config = Config::Load(args.common.config_path);
+  Config config = Config::Load(args.common.config_path);
+  if (!args.max_frames.empty()) config.Override("max_frames", args.max_frames, "--frames");
+  if (!args.threads.empty()) config.Override("ik.threads", args.threads, "--threads");
   const Config& in = config;
   const YAML::Node root = config.root();
   config.Keys(root, "",
               {"project_root", "model", "marker_set", "add_markers", "marker_map", "lab_up",
                "static", "motion", "coordinate_tasks", "geometry", "robust_loss", "ik",
-               "calibration_iterations", "upper_body_markers", "video"});
+               "calibration_iterations", "upper_body_markers", "video", "max_frames"});
   CalibrateRequest r;
   for (const char* key : {"model", "marker_set", "motion"})
     if (!root[key]) throw Error(config.path() + ": missing key '" + std::string(key) + "'");
@@ -237,12 +245,17 @@ CalibrateRequest ReadCalibrateRequest(const CalibrateArgs& args) {
                   "' is on link '" + m.link + "', which model " + r.model.name() + " lacks");
   if (const YAML::Node map = root["marker_map"]) {
     if (!map.IsMap()) throw Error(in.Where(map, "marker_map") + ": expected label: marker");
+    std::map<std::string, std::string> label_of;  // marker -> the label mapped to it first
     for (const auto& entry : map) {
       const std::string label = entry.first.Scalar();
       const std::string name = in.String(entry.second, "marker_map." + label);
       if (r.markers.Find(name) < 0)
         throw Error(in.Where(entry.second, "marker_map." + label) + ": no marker '" + name +
                     "' in the marker set");
+      // Two labels on one marker would make one of them silently win.
+      if (const auto [it, fresh] = label_of.emplace(name, label); !fresh)
+        throw Error(in.Where(entry.second, "marker_map." + label) + ": marker '" + name +
+                    "' is already the target of label '" + it->second + "'");
       r.marker_map[label] = name;
     }
   }
@@ -282,7 +295,7 @@ CalibrateRequest ReadCalibrateRequest(const CalibrateArgs& args) {
   }
   if (const YAML::Node ik = root["ik"]) {
     in.Keys(ik, "ik", {"threads", "chunk_frames", "max_iterations", "min_markers_per_body"});
-    if (ik["threads"]) r.ik.threads = in.Integer(ik["threads"], "ik.threads", 0);
+    if (ik["threads"]) r.ik.threads = in.Threads(ik["threads"], "ik.threads");
     if (ik["chunk_frames"])
       r.ik.chunk_frames = in.Integer(ik["chunk_frames"], "ik.chunk_frames", 1);
     if (ik["max_iterations"])
@@ -291,7 +304,7 @@ CalibrateRequest ReadCalibrateRequest(const CalibrateArgs& args) {
       r.ik.min_markers_per_body =
           in.Integer(ik["min_markers_per_body"], "ik.min_markers_per_body", 1);
   }
-  if (args.threads > 0) r.ik.threads = args.threads;
+  if (root["max_frames"]) r.max_frames = in.Integer(root["max_frames"], "max_frames", 0);
   if (root["calibration_iterations"])
     r.calibration_iterations =
         in.Integer(root["calibration_iterations"], "calibration_iterations", 1);
@@ -306,10 +319,14 @@ CalibrateRequest ReadCalibrateRequest(const CalibrateArgs& args) {
   if (const YAML::Node v = root["video"]) {
     in.Keys(v, "video", {"every", "width", "height", "fps", "enabled"});
     if (v["every"]) r.video_every = in.Integer(v["every"], "video.every", 1);
-    if (v["width"]) r.video_width = in.Integer(v["width"], "video.width", 64);
-    if (v["height"]) r.video_height = in.Integer(v["height"], "video.height", 64);
-    if (v["fps"]) r.video_fps = in.Number(v["fps"], "video.fps");
-    if (v["enabled"]) r.video = in.String(v["enabled"], "video.enabled") != "false";
+    if (v["width"]) r.video_width = in.Integer(v["width"], "video.width", 64, kMaxImageSide);
+    if (v["height"]) r.video_height = in.Integer(v["height"], "video.height", 64, kMaxImageSide);
+    if (v["fps"]) {
+      r.video_fps = in.Positive(v["fps"], "video.fps");
+      if (r.video_fps > 1000.0)
+        throw Error(in.Where(v["fps"], "video.fps") + ": frames per second must be in (0, 1000]");
+    }
+    if (v["enabled"]) r.video = in.Bool(v["enabled"], "video.enabled");
   }
   if (args.no_video) r.video = false;
   return r;

@@ -19,8 +19,9 @@ namespace motid::app {
 
 struct CalibrateArgs {
   CommonOptions common;
-  int max_frames = 0;  // 0: every frame of the motion's time range
-  int threads = 0;     // 0: from the config (default 1)
+  // Overrides of config keys as given (empty: not given), checked by the config layer.
+  std::string max_frames;  ///< max_frames
+  std::string threads;     ///< ik.threads
   bool no_video = false;
 };
 
@@ -48,6 +49,7 @@ struct CalibrateRequest {
   IkOptions ik;
   int calibration_iterations = 100;
   std::set<std::string> upper_body;  // markers left out of the lower-body summary
+  int max_frames = 0;                ///< only the first frames of the motion's time range; 0: all
   int video_every = 1;
   int video_width = 960, video_height = 720;
   double video_fps = 30.0;

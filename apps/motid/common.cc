@@ -1,7 +1,11 @@
 #include "common.h"
 
+#include <unistd.h>
+
+#include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <iostream>
 #include <stdexcept>
 #include <vector>
@@ -76,11 +80,15 @@ void CheckSize(const VectorX& values, int expected, std::string_view what,
 // ---- results ----
 
 void PrepareOutputDirectory(const std::filesystem::path& dir, std::string_view what) {
+  const std::string where = std::string(what).append(": '").append(dir.string()).append("'");
   std::error_code ec;
   if (std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec))
-    throw Error(std::string(what) + ": '" + dir.string() + "' exists and is not a folder");
+    throw Error(where + " exists and is not a folder");
   std::filesystem::create_directories(dir, ec);
-  if (ec) throw std::runtime_error("cannot create folder '" + dir.string() + "': " + ec.message());
+  if (ec) throw Error(where + ": cannot create the folder: " + ec.message());
+  // Checked before any work, so that no result is computed only to be lost.
+  if (::access(dir.c_str(), W_OK | X_OK) != 0)
+    throw Error(where + ": cannot write into the folder: " + std::strerror(errno));
 }
 
 }  // namespace motid::app

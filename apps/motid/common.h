@@ -69,7 +69,9 @@ void CheckSize(const VectorX& values, int expected, std::string_view what, std::
 
 // ---- results ----
 
-/// Creates `dir` (and its parents) if needed. Throws motid::Error if it exists as a non-directory.
+/// Creates `dir` (and its parents) if needed; every subcommand calls it before any work for its
+/// output folder. An output folder that exists as a file, cannot be created or is not writable
+/// is bad input: motid::Error (exit 2) naming `what`.
 void PrepareOutputDirectory(const std::filesystem::path& dir, std::string_view what);
 
 }  // namespace motid::app

@@ -1,5 +1,6 @@
 #include "config.h"
 
+#include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -64,7 +65,49 @@ std::string WithoutInertials(std::string xml) {
   return xml;
 }
 
-bool IsUrdf(std::string_view spec) { return spec.size() > 5 && spec.ends_with(".urdf"); }
+// yaml-cpp keeps every entry of a mapping, and lookups find the first: a repeated key would be
+// ignored silently, so it is rejected with the lines of both. Aliases share nodes, so a walk can
+// grow exponentially ("billion laughs"); the walk stops at kMaxConfigNodes.
+void RejectDuplicateKeys(const YAML::Node& node, const std::string& path, std::size_t* visited) {
+  if (++*visited > kMaxConfigNodes)
+    throw Error(path + ": the config expands to more than " + std::to_string(kMaxConfigNodes) +
+                " values (aliases?)");
+  if (node.IsSequence()) {
+    for (const YAML::Node& item : node) RejectDuplicateKeys(item, path, visited);
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::map<std::string, int, std::less<>> lines;  // key -> line of its first occurrence
+  for (const auto& entry : node) {
+    if (entry.first.IsScalar()) {
+      const auto [it, fresh] = lines.emplace(entry.first.Scalar(), entry.first.Mark().line + 1);
+      if (!fresh)
+        throw Error(path + ":" + std::to_string(entry.first.Mark().line + 1) + ": duplicate key '" +
+                    entry.first.Scalar() + "' (first at " + path + ":" +
+                    std::to_string(it->second) + ")");
+    }
+    RejectDuplicateKeys(entry.second, path, visited);
+  }
+}
+
+// A path ending in .urdf, in any case (MODEL.URDF).
+bool IsUrdf(std::string_view spec) {
+  if (spec.size() <= 5) return false;
+  std::string tail(spec.substr(spec.size() - 5));
+  for (char& c : tail) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return tail == ".urdf";
+}
+
+// A folder or a binary file read as XML gives the parser's "document empty" at 0:0; name them.
+void CheckTextFile(const std::string& path, const std::string& what) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw Error(what + ": " + path + " is a folder, not a file");
+  std::ifstream in(path, std::ios::binary);
+  char head[4096];
+  in.read(head, sizeof head);
+  if (std::memchr(head, '\0', static_cast<std::size_t>(in.gcount())) != nullptr)
+    throw Error(what + ": " + path + " is a binary file, not a URDF (XML text)");
+}
 
 }  // namespace
 
@@ -72,7 +115,7 @@ bool IsUrdf(std::string_view spec) { return spec.size() > 5 && spec.ends_with(".
 
 Model MakeBuiltinModel(std::string_view spec, std::string_view what) {
   // Bounds keep a typo from allocating gigabytes; they are far beyond any useful built-in model.
-  constexpr int kMaxLinks = 100000;
+  constexpr int kMaxLinks = kMaxBuiltinLinks;
   const auto bad = [&](const std::string& why) {
     return Error(std::string(what) + ": " + why + " (expected " + std::string(kModelSpecHelp) +
                  ")");
@@ -98,11 +141,16 @@ Model MakeBuiltinModel(std::string_view spec, std::string_view what) {
                 std::to_string(kMaxLinks) + "] and an unsigned integer SEED");
     return MakeRandomTree(n, seed);
   }
+  // A file name that is not a URDF (model.xml, arm.sdf) is not a misspelt built-in name.
+  if (fs::path(spec).has_extension() || spec.find('/') != std::string_view::npos)
+    throw bad("'" + std::string(spec) +
+              "' is neither a built-in model nor a URDF file (a path ending in .urdf)");
   throw bad("unknown model '" + std::string(spec) + "'");
 }
 
 Model LoadModel(const std::string& spec, const std::string& what, const ModelLoadOptions& options) {
   if (!IsUrdf(spec)) return MakeBuiltinModel(spec, what);
+  CheckTextFile(spec, what);
   try {
     UrdfOptions urdf;
     urdf.read_geometry = options.read_geometry;
@@ -129,10 +177,23 @@ fs::path ResolveConfigPath(const std::string& text, const fs::path& root) {
   return path.lexically_normal();
 }
 
+void CheckGridSamples(double duration, double rate_hz, const std::string& where) {
+  const double samples = duration * rate_hz + 1.0;
+  if (samples <= kMaxGridSamples) return;
+  throw Error(where + ": " + FormatShortest(duration) + " s at " + FormatShortest(rate_hz) +
+              " Hz is " + FormatShortest(duration * rate_hz) + " samples, more than the bound of " +
+              FormatShortest(kMaxGridSamples) + " samples per time grid");
+}
+
 // ---- the config ----
 
 Config Config::Load(const std::string& path) {
   if (path.empty()) return Config("", YAML::Node(YAML::NodeType::Map), fs::current_path());
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw Error(path + ": is a folder, not a config file");
+  // A device or pipe (/dev/zero) would be read forever.
+  if (fs::exists(path, ec) && !fs::is_regular_file(path, ec))
+    throw Error(path + ": is not a regular file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot read config file: " + std::strerror(errno));
   std::ostringstream text;
@@ -145,6 +206,8 @@ Config Config::Load(const std::string& path) {
                 std::to_string(e.mark.column + 1) + ": malformed YAML: " + e.msg);
   }
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  std::size_t visited = 0;
+  RejectDuplicateKeys(root, path, &visited);
   if (!root.IsMap())
     throw Error(path + ":" + std::to_string(root.Mark().line + 1) +
                 ": the top level must be a mapping of keys to values");
@@ -266,6 +329,10 @@ int Config::Integer(const YAML::Node& node, const std::string& key, int lo, int 
   return static_cast<int>(x);
 }
 
+int Config::Threads(const YAML::Node& node, const std::string& key) const {
+  return Integer(node, key, 0, kMaxThreads);
+}
+
 bool Config::Bool(const YAML::Node& node, const std::string& key) const {
   const std::string s = String(node, key);
   if (s == "true" || s == "yes" || s == "on") return true;
@@ -304,6 +371,9 @@ fs::path Config::Path(const YAML::Node& node, const std::string& key) const {
   const fs::path path = OutputPath(node, key);
   std::error_code ec;
   if (!fs::exists(path, ec)) throw Error(Where(node, key) + ": no such file " + path.string());
+  // A device or pipe (/dev/zero) would be read forever; a folder is not a file.
+  if (!fs::is_regular_file(path, ec))
+    throw Error(Where(node, key) + ": " + path.string() + " is not a regular file");
   return path;
 }
 

@@ -3,6 +3,7 @@
 // names the file, line and key path (or the option), and the one way to load a model.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <initializer_list>
 #include <map>
@@ -22,6 +23,36 @@ namespace motid::app {
 
 /// The accepted built-in model names, for help texts and error messages.
 inline constexpr std::string_view kModelSpecHelp = "spherical5, humanoid, serialN or random:N:SEED";
+
+/// The most worker threads any key or option may ask for (0 asks for one per core). Far more
+/// than the cores of any machine motid runs on; larger counts exhaust TBB's arenas.
+inline constexpr int kMaxThreads = 1024;
+
+// Bounds of the sizes the input controls (docs/robustness.md). Each is far beyond any useful
+// request; it keeps a typo (1e12 for 1e2) from allocating gigabytes or running for hours before
+// anything is printed. Checked up front, naming the key and the bound (exit 2).
+/// Samples of one time grid: rate x duration, or duration / step.
+inline constexpr double kMaxGridSamples = 1e6;
+/// Random or optimised starts, baseline trajectories.
+inline constexpr int kMaxStarts = 10000;
+/// B-spline bases or Fourier harmonics of one joint trajectory.
+inline constexpr int kMaxBases = 10000;
+/// Pictures of one request (snapshots, plotted joints).
+inline constexpr int kMaxSnapshots = 1000;
+/// Entries of one dense Jacobian written as text (about 25 bytes each).
+inline constexpr double kMaxJacobianEntries = 1e7;
+/// Links of a built-in model (serialN, random:N:SEED). A model's tables grow with the sum of its
+/// links' depths, N^2 / 2 for a chain.
+inline constexpr int kMaxBuiltinLinks = 10000;
+/// Width or height of a picture or video frame [pixels].
+inline constexpr int kMaxImageSide = 8192;
+
+/// Throws motid::Error naming `where` when a grid over `duration` seconds sampled at `rate_hz`
+/// has more than kMaxGridSamples samples (also for non-finite products).
+void CheckGridSamples(double duration, double rate_hz, const std::string& where);
+
+/// The most values (mapping entries, list items, with aliases expanded) a config may hold.
+inline constexpr std::size_t kMaxConfigNodes = 1000000;
 
 /// How a model file is read (LoadModel).
 struct ModelLoadOptions {
@@ -52,6 +83,7 @@ using EnumTable = std::initializer_list<std::pair<std::string_view, E>>;
 class Config {
  public:
   /// Reads and parses `path`; the top level must be a mapping (an empty file is an empty one).
+  /// A folder, malformed YAML and a key repeated in one mapping (both lines named) are errors.
   /// The project root is the config's folder, or `project_root` (relative to it) when given.
   /// An empty `path` is an empty config whose root is the working folder.
   static Config Load(const std::string& path);
@@ -90,6 +122,8 @@ class Config {
   double NonNegative(const YAML::Node& node, const std::string& key) const;
   /// An integer in [lo, hi].
   int Integer(const YAML::Node& node, const std::string& key, int lo, int hi = 1000000000) const;
+  /// A worker-thread count: an integer in [0, kMaxThreads], 0 for one per core.
+  int Threads(const YAML::Node& node, const std::string& key) const;
   /// true/yes/on or false/no/off.
   bool Bool(const YAML::Node& node, const std::string& key) const;
   /// A list of numbers; with `size` >= 0 exactly that many, and a single number is broadcast
@@ -99,7 +133,8 @@ class Config {
   /// A list of names; a single name is a list of one when `single`.
   std::vector<std::string> Strings(const YAML::Node& node, const std::string& key,
                                    bool single = false) const;
-  /// A path relative to the project root (ResolveConfigPath) that must exist.
+  /// A path relative to the project root (ResolveConfigPath) that must be an existing regular
+  /// file (not a folder, device or pipe).
   std::filesystem::path Path(const YAML::Node& node, const std::string& key) const;
   /// A path relative to the project root that need not exist.
   std::filesystem::path OutputPath(const YAML::Node& node, const std::string& key) const;

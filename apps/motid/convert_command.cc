@@ -22,6 +22,13 @@ namespace {
 
 constexpr std::string_view kName = "convert";
 
+// A CSV whose first column is not labelled as time is not read with that column as the time.
+const CsvOptions kTimedCsv = [] {
+  CsvOptions o;
+  o.require_time_column = true;
+  return o;
+}();
+
 struct ConvertArgs {
   std::string in, out, units, angles, forces;
   double cop_threshold = 0.0;
@@ -141,11 +148,13 @@ int Run(const ConvertArgs& a) {
   if (out_ext != ".trc" && out_ext != ".csv" && out_ext != ".mot" && out_ext != ".sto")
     throw Error(a.out + ": unknown output format '" + out_ext + "' (trc, csv, mot, sto)");
   if (!std::filesystem::exists(a.in)) throw Error(a.in + ": no such file");
+  if (const auto folder = std::filesystem::path(a.out).parent_path(); !folder.empty())
+    PrepareOutputDirectory(folder, "OUT");
 
   // Markers: C3D or TRC in, TRC or CSV out; a CSV of <label>_x/_y/_z columns to TRC.
   if (markers_in || (in_ext == ".csv" && out_ext == ".trc")) {
     MarkerTrajectories m;
-    m = markers_in ? ReadMarkerFile(a.in) : MarkersFromTable(ReadCsv(a.in), a.in);
+    m = markers_in ? ReadMarkerFile(a.in) : MarkersFromTable(ReadCsv(a.in, kTimedCsv), a.in);
     const LengthUnit unit = units.value_or(m.source_units);
     if (out_ext == ".trc") {
       TrcWriteOptions o;
@@ -164,7 +173,7 @@ int Run(const ConvertArgs& a) {
   }
   // Tables: .mot/.sto <-> .csv, with optional angle conversion.
   if (out_ext == ".trc") throw Error(a.in + ": a joint table does not convert to trc");
-  TimeTable t = table_in ? ReadOpenSimTable(a.in) : ReadCsv(a.in);
+  TimeTable t = table_in ? ReadOpenSimTable(a.in) : ReadCsv(a.in, kTimedCsv);
   if (angles) ConvertAngles(&t, *angles, AngularLabels(t));
   if (out_ext == ".csv") {
     CsvOptions o;

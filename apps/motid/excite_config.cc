@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <tuple>
 #include <utility>
 
 #include "motid/model/coordinate_names.h"
@@ -50,10 +51,11 @@ void ParseTrajectory(const Config& r, const YAML::Node& node, ExciteRequest* req
   if (node["start_position"])
     req->start_position =
         r.Numbers(node["start_position"], "trajectory.start_position", nv, true, true);
-  if (node["harmonics"]) req->harmonics = r.Integer(node["harmonics"], "trajectory.harmonics", 1);
+  if (node["harmonics"])
+    req->harmonics = r.Integer(node["harmonics"], "trajectory.harmonics", 1, kMaxBases);
   if (node["base_frequency_hz"])
     req->base_frequency_hz = r.Positive(node["base_frequency_hz"], "trajectory.base_frequency_hz");
-  if (node["degree"]) req->degree = r.Integer(node["degree"], "trajectory.degree", 3);
+  if (node["degree"]) req->degree = r.Integer(node["degree"], "trajectory.degree", 3, 15);
   if (node["spacing"]) req->spacing = r.Positive(node["spacing"], "trajectory.spacing");
 }
 
@@ -117,7 +119,13 @@ void ParseLimits(const Config& r, const YAML::Node& node, ExciteRequest* request
 ExciteRequest ReadExciteRequest(const ExciteArgs& args) {
   if (args.common.config_path.empty())
     throw Error("CONFIG: motid excite needs a config file (see docs/excitation.md)");
-  const Config config = Config::Load(args.common.config_path);
+  Config config = Config::Load(args.common.config_path);
+  for (const auto& [text, key, option] :
+       {std::tuple{&args.max_iterations, "solver.max_iterations", "--max-iterations"},
+        std::tuple{&args.starts, "solver.starts", "--starts"},
+        std::tuple{&args.seed, "solver.seed", "--seed"},
+        std::tuple{&args.threads, "solver.threads", "--threads"}})
+    if (!text->empty()) config.Override(key, *text, option);
   const YAML::Node& root = config.root();
   config.Keys(root, "",
               {"project_root", "model", "urdf_zero_inertia", "parameters", "trajectory", "limits",
@@ -173,6 +181,9 @@ ExciteRequest ReadExciteRequest(const ExciteArgs& args) {
                   CoordinateNames(req.model)[j] + " starts outside its position limits");
   if (traj.kind == ExcitationTrajectoryKind::kBSpline) {
     const double spans = traj.duration / traj.spacing;
+    if (!(spans <= kMaxBases))
+      throw Error(r.Where(root["trajectory"], "trajectory.spacing") + ": " + FormatShortest(spans) +
+                  " spans of the B-spline, more than the bound of " + std::to_string(kMaxBases));
     if (std::abs(spans - std::round(spans)) > 1e-9 * std::max(1.0, spans))
       throw Error(r.Where(root["trajectory"], "trajectory.spacing") +
                   ": the duration must be a whole number of spacings");
@@ -197,11 +208,11 @@ ExciteRequest ReadExciteRequest(const ExciteArgs& args) {
            {"starts", "seed", "max_iterations", "baseline", "random_scale", "initial_penalty",
             "penalty_growth", "penalty_stages", "penalty_margin", "penalty_rate_hz", "threads"});
     ExcitationDesignOptions& d = o.design;
-    if (s["starts"]) d.num_starts = r.Integer(s["starts"], "solver.starts", 1);
+    if (s["starts"]) d.num_starts = r.Integer(s["starts"], "solver.starts", 1, kMaxStarts);
     if (s["seed"]) d.seed = static_cast<std::uint64_t>(r.Integer(s["seed"], "solver.seed", 0));
     if (s["max_iterations"])
       d.max_iterations = r.Integer(s["max_iterations"], "solver.max_iterations", 0);
-    if (s["baseline"]) d.num_baseline = r.Integer(s["baseline"], "solver.baseline", 1);
+    if (s["baseline"]) d.num_baseline = r.Integer(s["baseline"], "solver.baseline", 1, kMaxStarts);
     if (s["random_scale"]) d.random_scale = r.Positive(s["random_scale"], "solver.random_scale");
     if (s["initial_penalty"])
       d.initial_penalty = r.Positive(s["initial_penalty"], "solver.initial_penalty");
@@ -211,12 +222,12 @@ ExciteRequest ReadExciteRequest(const ExciteArgs& args) {
         throw Error(r.Where(s["penalty_growth"], "solver.penalty_growth") + ": must be > 1");
     }
     if (s["penalty_stages"])
-      d.max_penalty_stages = r.Integer(s["penalty_stages"], "solver.penalty_stages", 1);
+      d.max_penalty_stages = r.Integer(s["penalty_stages"], "solver.penalty_stages", 1, 1000);
     if (s["penalty_margin"])
       d.penalty_margin = r.NonNegative(s["penalty_margin"], "solver.penalty_margin");
     if (s["penalty_rate_hz"])
       o.penalty_rate_hz = r.Positive(s["penalty_rate_hz"], "solver.penalty_rate_hz");
-    if (s["threads"]) d.num_threads = r.Integer(s["threads"], "solver.threads", 0);
+    if (s["threads"]) d.num_threads = r.Threads(s["threads"], "solver.threads");
   }
   if (const YAML::Node out = root["output"]) {
     r.Keys(out, "output", {"rate_hz", "check_rate_hz"});
@@ -224,10 +235,16 @@ ExciteRequest ReadExciteRequest(const ExciteArgs& args) {
     if (out["check_rate_hz"])
       o.check_rate_hz = r.Positive(out["check_rate_hz"], "output.check_rate_hz");
   }
-  if (args.max_iterations >= 0) o.design.max_iterations = args.max_iterations;
-  if (args.starts >= 1) o.design.num_starts = args.starts;
-  if (args.seed >= 0) o.design.seed = static_cast<std::uint64_t>(args.seed);
-  if (args.threads >= 0) o.design.num_threads = args.threads;
+  // Every time grid of the design, checked before anything is sampled.
+  for (const auto& [section, key, rate] :
+       {std::tuple{"criterion", "rate_hz", o.criterion_rate_hz},
+        std::tuple{"solver", "penalty_rate_hz", o.penalty_rate_hz},
+        std::tuple{"output", "rate_hz", o.output_rate_hz},
+        std::tuple{"output", "check_rate_hz", o.check_rate_hz}}) {
+    const std::string name = std::string(section).append(".").append(key);
+    const YAML::Node node = root[section] ? root[section][key] : YAML::Node();
+    CheckGridSamples(traj.duration, rate, node ? r.Where(node, name) : config.path() + ": " + name);
+  }
   req.out_dir = args.common.out_dir;
   if (!req.out_dir.empty()) PrepareOutputDirectory(req.out_dir, "--out");
   return req;

@@ -12,10 +12,12 @@ namespace motid::app {
 
 struct ExciteArgs {
   CommonOptions common;
-  int max_iterations = -1;
-  int starts = -1;
-  long long seed = -1;
-  int threads = -1;
+  // Command-line overrides of config keys, as given (empty: not given); the config layer checks
+  // them as it checks the keys (Config::Override).
+  std::string max_iterations;  ///< solver.max_iterations
+  std::string starts;          ///< solver.starts
+  std::string seed;            ///< solver.seed
+  std::string threads;         ///< solver.threads
 };
 
 /// A validated `motid excite` request: the limits are the URDF's, then the config's, narrowed by

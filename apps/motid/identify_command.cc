@@ -357,7 +357,8 @@ IdentifyRequest ResolveRequest(const IdentifyArgs& args) {
                 {"resample_hz", "time_range", "lowpass_hz", "filter_torques", "filter_order",
                  "trim", "decimate"});
     IdentifyProcessing& p = request.processing;
-    if (pr["resample_hz"]) p.resample_hz = in.Number(pr["resample_hz"], "processing.resample_hz");
+    if (pr["resample_hz"])
+      p.resample_hz = in.NonNegative(pr["resample_hz"], "processing.resample_hz");
     if (pr["time_range"]) {
       const VectorX r = in.Numbers(pr["time_range"], "processing.time_range");
       if (r.size() != 2 || !(r[1] > r[0]))
@@ -366,7 +367,7 @@ IdentifyRequest ResolveRequest(const IdentifyArgs& args) {
       p.time_begin = r[0];
       p.time_end = r[1];
     }
-    if (pr["lowpass_hz"]) p.lowpass_hz = in.Number(pr["lowpass_hz"], "processing.lowpass_hz");
+    if (pr["lowpass_hz"]) p.lowpass_hz = in.NonNegative(pr["lowpass_hz"], "processing.lowpass_hz");
     if (pr["filter_torques"])
       p.filter_torques = in.Bool(pr["filter_torques"], "processing.filter_torques");
     if (pr["filter_order"])

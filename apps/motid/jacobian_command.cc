@@ -125,6 +125,13 @@ Request Resolve(const JacobianArgs& args) {
   if (const auto f = text(args.format_option, args.format, "format", &what)) {
     r.json = Config::EnumFromText<bool>(*f, what, {{"csv", false}, {"json", true}});
   }
+  // The full torque Jacobian is nv x 3 nv: its memory and text grow with nv^2.
+  const double entries = 3.0 * nv * nv;
+  if (r.of == Of::kTorque && entries > kMaxJacobianEntries)
+    throw Error("--of torque: the torque Jacobian of model " + r.model_spec +
+                " (nv = " + std::to_string(nv) + ") has " + FormatShortest(entries) +
+                " entries, more than the bound of " + FormatShortest(kMaxJacobianEntries) +
+                "; ask for one joint's row with --of torque-row --link NAME");
   r.out_dir = args.common.out_dir;
   if (!r.out_dir.empty()) PrepareOutputDirectory(r.out_dir, "--out");
   return r;

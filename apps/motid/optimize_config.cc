@@ -289,7 +289,7 @@ void ParseSolver(const Config& r, const YAML::Node& node, OptimizeRequest* req) 
       throw Error(r.Where(node["penalty_margin"], path + ".penalty_margin") + ": must be >= 0");
   }
   if (node["threads"])
-    req->problem_options.num_threads = r.Integer(node["threads"], path + ".threads", 0);
+    req->problem_options.num_threads = r.Threads(node["threads"], path + ".threads");
   if (node["progress_every"])
     req->progress_every = r.Integer(node["progress_every"], path + ".progress_every", 0);
 }
@@ -309,7 +309,7 @@ void ParseTrajectory(const Config& r, const YAML::Node& node, OptimizeRequest* r
   o.dof = nv;
   const auto sub = [&](const char* key) { return path + "." + key; };
   if (node["degree"]) o.degree = r.Integer(node["degree"], sub("degree"), 1);
-  if (node["num_bases"]) o.num_bases = r.Integer(node["num_bases"], sub("num_bases"), 1);
+  if (node["num_bases"]) o.num_bases = r.Integer(node["num_bases"], sub("num_bases"), 1, kMaxBases);
   if (node["spacing"]) o.spacing = r.Positive(node["spacing"], sub("spacing"));
   if (node["t_start"]) o.t_start = r.Number(node["t_start"], sub("t_start"));
   o.start =
@@ -363,7 +363,8 @@ void ParseOutput(const Config& r, const YAML::Node& node, OptimizeRequest* req) 
           "torque_plot_joints"});
   OutputSettings& o = req->output;
   const auto sub = [&](const char* key) { return path + "." + key; };
-  if (node["snapshots"]) o.num_snapshots = r.Integer(node["snapshots"], sub("snapshots"), 2);
+  if (node["snapshots"])
+    o.num_snapshots = r.Integer(node["snapshots"], sub("snapshots"), 2, kMaxSnapshots);
   if (node["end_effector"])
     o.end_effector_link =
         FindLinkOrThrow(req->model, r.String(node["end_effector"], sub("end_effector")),
@@ -375,8 +376,9 @@ void ParseOutput(const Config& r, const YAML::Node& node, OptimizeRequest* req) 
     if (o.framing.view_direction.norm() == 0.0)
       throw Error(r.Where(node["view_direction"], sub("view_direction")) + ": must be non-zero");
   }
-  if (node["width"]) o.framing.width = r.Integer(node["width"], sub("width"), 200);
-  if (node["height"]) o.framing.height = r.Integer(node["height"], sub("height"), 150);
+  if (node["width"]) o.framing.width = r.Integer(node["width"], sub("width"), 200, kMaxImageSide);
+  if (node["height"])
+    o.framing.height = r.Integer(node["height"], sub("height"), 150, kMaxImageSide);
   if (node["torque_plot_joints"])
     for (const auto& j : r.Strings(node["torque_plot_joints"], sub("torque_plot_joints")))
       o.torque_plot_joints.push_back(FindJointOrThrow(
@@ -393,7 +395,14 @@ std::string CoordinateName(const Model& model, int coordinate) {
 OptimizeRequest ResolveOptimizeRequest(const OptimizeArgs& args) {
   if (args.common.config_path.empty())
     throw Error("CONFIG: motid optimize needs a config file (see docs/apps.md)");
-  const Config config = Config::Load(args.common.config_path);
+  Config config = Config::Load(args.common.config_path);
+  if (!args.max_iterations.empty()) {
+    // Every solve: the base settings and the two sections that may set their own limit.
+    for (const char* key : {"solver.max_iterations", "solver.continuation_steps.max_iterations",
+                            "solver.final.max_iterations"})
+      config.Override(key, args.max_iterations, "--max-iterations");
+  }
+  if (!args.threads.empty()) config.Override("solver.threads", args.threads, "--threads");
   const Config& r = config;
   const YAML::Node& root = config.root();
   r.Keys(root, "", {"model", "trajectory", "grid", "terms", "solver", "output"});
@@ -410,12 +419,42 @@ OptimizeRequest ResolveOptimizeRequest(const OptimizeArgs& args) {
     if (root["grid"]["coarse_step"])
       req.coarse_step = r.Positive(root["grid"]["coarse_step"], "grid.coarse_step");
   }
+  // The time grids, checked before anything is sampled: a step of 1e-12 is an error, not a
+  // grid of whatever an integer overflow makes of it.
+  const double t0 = req.spline.t_start;
+  const double t1 = t0 + (req.spline.num_bases - req.spline.degree) * req.spline.spacing;
+  for (const auto& [key, step] :
+       {std::pair{"step", req.step}, std::pair{"coarse_step", req.coarse_step}}) {
+    if (step <= 0.0) continue;  // coarse_step 0: no coarse grid
+    const YAML::Node node = root["grid"] ? root["grid"][key] : YAML::Node();
+    const std::string name = std::string("grid.").append(key);
+    CheckGridSamples(t1 - t0, 1.0 / step, node ? r.Where(node, name) : config.path() + ": " + name);
+  }
+  // Knots closer than the grid step are not seen by the samples (a spacing of 1e-300 would
+  // leave a trajectory of two samples).
+  if (req.spline.spacing < req.step) {
+    const YAML::Node node = root["trajectory"]["spacing"];
+    throw Error(
+        (node ? r.Where(node, "trajectory.spacing") : config.path() + ": trajectory.spacing") +
+        ": the knot spacing " + FormatShortest(req.spline.spacing) +
+        " s is finer than the grid step " + FormatShortest(req.step) +
+        " s (grid.step), so the samples cannot resolve the B-spline");
+  }
   const YAML::Node terms = root["terms"];
   if (!terms.IsSequence() || terms.size() == 0)
     throw Error(r.Where(terms, "terms") + ": expected a list of terms");
   for (std::size_t i = 0; i < terms.size(); ++i)
     ParseTerm(r, terms[i], "terms[" + std::to_string(i) + "]", req.model, &req.terms,
               &req.bound_scales);
+  for (std::size_t i = 0; i < terms.size(); ++i) {
+    const YAML::Node time = terms[i]["time"];
+    if (!time) continue;
+    const double t = r.Number(time, "terms[" + std::to_string(i) + "].time");
+    if (t < t0 - 1e-9 || t > t1 + 1e-9)
+      throw Error(r.Where(time, "terms[" + std::to_string(i) + "].time") + ": " +
+                  FormatShortest(t) + " s is outside the trajectory's time grid [" +
+                  FormatShortest(t0) + ", " + FormatShortest(t1) + "] s");
+  }
   if (root["solver"]) ParseSolver(r, root["solver"], &req);
   if (root["output"]) ParseOutput(r, root["output"], &req);
 
@@ -423,9 +462,6 @@ OptimizeRequest ResolveOptimizeRequest(const OptimizeArgs& args) {
     req.step_solver.finite_difference_gradient = req.final_solver.finite_difference_gradient =
         Config::EnumFromText<bool>(args.gradient, "--gradient", kGradients);
   }
-  if (args.max_iterations >= 0)
-    req.step_solver.max_iterations = req.final_solver.max_iterations = args.max_iterations;
-  if (args.threads >= 0) req.problem_options.num_threads = args.threads;
   req.out_dir = args.common.out_dir;
   if (!req.out_dir.empty()) PrepareOutputDirectory(req.out_dir, "--out");
   return req;

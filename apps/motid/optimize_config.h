@@ -46,8 +46,9 @@ struct OptimizeRequest {
 struct OptimizeArgs {
   CommonOptions common;
   std::string gradient;
-  int max_iterations = -1;
-  int threads = -1;  ///< >= 0: overrides solver.threads (0: all cores)
+  // Overrides of config keys as given (empty: not given), checked by the config layer.
+  std::string max_iterations;  ///< the iteration limit of every solve
+  std::string threads;         ///< solver.threads (0: all cores)
 };
 
 /// Reads and checks the config named by `args` (motid::Error naming file, line and key path).

@@ -200,7 +200,11 @@ struct Trajectory {
 TimeTable ReadTable(const std::string& path, const std::string& what) {
   RequireFile(path, what);
   const std::string ext = Extension(path);
-  if (ext == ".csv") return ReadCsv(path);
+  if (ext == ".csv") {
+    CsvOptions o;
+    o.require_time_column = true;  // a first column not labelled as time is not read as time
+    return ReadCsv(path, o);
+  }
   if (ext == ".mot" || ext == ".sto") return ReadOpenSimTable(path);
   throw Error(what + ": '" + path + "': unknown table format '" + ext + "' (csv, mot, sto)");
 }
@@ -418,6 +422,17 @@ Request Resolve(const RenderArgs& args) {
                   "' (trc, c3d)");
     m.markers = ReadMarkerFile(*path);
     if (m.markers.num_frames() == 0) throw Error(what + ": '" + *path + "' has no frames");
+    // A camera cannot frame positions of 1e20 m (its eye and target would coincide in floating
+    // point); such values are not marker positions in any unit.
+    constexpr double kMaxMarkerDistance = 1e6;  // [m]
+    for (int f = 0; f < m.markers.num_frames(); ++f)
+      for (int k = 0; k < m.markers.num_markers(); ++k) {
+        const Vector3 p = m.markers.Position(f, k);
+        if (p.allFinite() && p.lpNorm<Eigen::Infinity>() > kMaxMarkerDistance)
+          throw Error(what + ": '" + *path + "': marker " + m.markers.labels[k] + " at frame " +
+                      std::to_string(f + 1) + " is " + FormatShortest(p.lpNorm<Eigen::Infinity>()) +
+                      " m from the origin, beyond 1e6 m: not a position in any length unit");
+      }
     r.measured = std::move(m);
   }
   if (const auto up = settings.Text("lab_up", &what)) {

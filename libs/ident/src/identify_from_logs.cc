@@ -8,6 +8,7 @@
 #include <string>
 
 #include "motid/core/error.h"
+#include "motid/core/format.h"
 #include "motid/ident/signal.h"
 
 namespace motid {
@@ -43,6 +44,14 @@ ProcessedLogs Process(JointLogs s, const IdentifyTransmission& transmission,
   const double mean_dt = (s.t[n0 - 1] - s.t[0]) / static_cast<double>(n0 - 1);
   if (p.resample_hz > 0.0 || dt.maxCoeff() > 1.01 * dt.minCoeff()) {
     const double rate = p.resample_hz > 0.0 ? p.resample_hz : 1.0 / mean_dt;
+    // A rate far beyond the data's would allocate gigabytes: bounded before anything is built.
+    constexpr double kMaxSamples = 1e7;
+    const double samples = (s.t[n0 - 1] - s.t[0]) * rate + 1.0;
+    if (!(samples <= kMaxSamples))
+      throw Error(what + ": resampling " + FormatShortest(s.t[n0 - 1] - s.t[0]) + " s at " +
+                  FormatShortest(rate) + " Hz (processing.resample_hz) gives " +
+                  FormatShortest(samples) + " samples, more than the bound of " +
+                  FormatShortest(kMaxSamples));
     VectorX t;
     MatrixX all(n0, 3 * s.q.cols());
     all << s.q, s.tau, (s.qd.size() > 0 ? s.qd : MatrixX::Zero(n0, s.q.cols()));
