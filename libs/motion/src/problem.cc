@@ -240,7 +240,10 @@ double MotionProblem::EvaluateChunk(const VectorX& z, int begin, int end, Vector
       if (report) {
         TermReport& r = (*report)[t];
         r.cost += value;
-        if (violation > r.max_violation) {
+        // A non-finite quantity is an unknown violation, not none: std::max would drop it.
+        for (int i = 0; i < m; ++i)
+          if (!std::isfinite(y[i])) violation = std::numeric_limits<double>::quiet_NaN();
+        if (std::isnan(violation) || violation > r.max_violation) {
           r.max_violation = violation;
           r.worst_time = times_[k];
         }

@@ -151,10 +151,11 @@ bool Satisfied(const MotionProblem& problem, const std::vector<TermReport>& repo
                const MotionSolverOptions& o) {
   for (size_t t = 0; t < report.size(); ++t) {
     const Term& term = problem.terms()[t];
-    if (term.kind == TermKind::kBounds && report[t].max_violation > o.violation_tolerance)
+    // Written so that a NaN violation (a trajectory that is not finite) is not within tolerance.
+    if (term.kind == TermKind::kBounds && !(report[t].max_violation <= o.violation_tolerance))
       return false;
     if (term.kind == TermKind::kTarget && term.time >= 0.0 &&
-        report[t].max_violation > o.target_tolerance)
+        !(report[t].max_violation <= o.target_tolerance))
       return false;
   }
   return true;
@@ -231,7 +232,7 @@ MotionSolverSummary SolveMotion(MotionProblem* problem, const MotionSolverOption
     summary.stages = stage + 1;
     summary.penalty_weight = rho;
     summary.terms = problem->Report(*z);
-    if (Satisfied(*problem, summary.terms, options)) {
+    if (z->allFinite() && Satisfied(*problem, summary.terms, options)) {
       // Within tolerance, but a solve cut off by its iteration cap has not converged.
       summary.converged = !summary.iteration_cap_reached;
       break;

@@ -2,6 +2,8 @@
 // so that its tip passes a via point, with torque bounds that the unconstrained optimum violates.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <memory>
 
 #include "motid/bspline/bspline_trajectory.h"
@@ -41,6 +43,40 @@ TEST_P(SolveMotionByMethod, ReachesViaPointWithinTorqueBounds) {
   bad = so;
   bad.lm_initial_damping = 0.0;
   EXPECT_THROW(SolveMotion(&problem, bad, &z), Error);
+}
+
+// A summary never says more than the solve did: a stage cut off by its iteration cap is not
+// converged even when the tolerances are met, and a solve that cannot start counts no iterations
+// and no cost (Ceres' -1 and its iteration 0 would read as -6 iterations over six stages).
+TEST_P(SolveMotionByMethod, SummariesSayWhenTheCapOrTheStartStoppedTheSolve) {
+  const testing::ViaProblem p(0.3);
+  const auto& traj = p.trajectory;
+  MotionProblem problem(p.model, traj, UniformTimes(0.0, traj->t_end(), 41), p.terms, {});
+  const VectorX z0 = problem.InitialVariables(VectorX::Zero(traj->num_parameters()));
+  MotionSolverOptions so;
+  so.method = GetParam();
+  so.max_iterations = 2;
+  so.max_penalty_stages = 1;
+  so.target_tolerance = 1e9;  // met at once: only the cap can stop the stage
+  so.violation_tolerance = 1e9;
+  so.function_tolerance = so.gradient_tolerance = so.parameter_tolerance = 1e-300;
+  VectorX z = z0;
+  const MotionSolverSummary capped = SolveMotion(&problem, so, &z);
+  EXPECT_EQ(capped.iterations, 2) << capped.message;
+  EXPECT_TRUE(capped.iteration_cap_reached) << capped.message;
+  EXPECT_FALSE(capped.converged);
+
+  so.max_iterations = 50;
+  so.max_penalty_stages = 6;
+  so.target_tolerance = 1e-12;
+  so.violation_tolerance = 0.0;
+  z = VectorX::Constant(z0.size(), std::numeric_limits<double>::quiet_NaN());
+  const MotionSolverSummary failed = SolveMotion(&problem, so, &z);
+  EXPECT_EQ(failed.iterations, 0) << failed.message;
+  EXPECT_TRUE(std::isnan(failed.final_cost)) << failed.final_cost;
+  EXPECT_FALSE(failed.converged);
+  EXPECT_FALSE(failed.iteration_cap_reached);
+  EXPECT_FALSE(failed.message.empty());
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, SolveMotionByMethod,
