@@ -1,5 +1,6 @@
 # libFuzzer harnesses for the motid io readers (TRC, C3D and its force-platform parameters,
-# marker-set YAML, MOT/STO, CSV) and the URDF reader.
+# marker-set YAML, MOT/STO, CSV), the URDF and .osim readers and the config layer of the motid
+# command (fuzz_config, when an installed motid is found: see below).
 #
 # Standalone, as tools/fuzz builds them (clang only):
 #   cmake -S tests/fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++
@@ -68,9 +69,9 @@ target_link_libraries(motid_model_fuzz PUBLIC Eigen3::Eigen PRIVATE urdfdom::urd
 target_compile_options(motid_model_fuzz PRIVATE -fsanitize=fuzzer-no-link,${sanitizers}
   -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
 
-foreach(reader trc c3d c3d_force_plate marker_set opensim_table csv urdf)
+foreach(reader trc c3d c3d_force_plate marker_set opensim_table csv urdf osim)
   add_executable(fuzz_${reader} ${reader}_fuzzer.cc)
-  if(reader STREQUAL urdf)
+  if(reader STREQUAL urdf OR reader STREQUAL osim)
     target_link_libraries(fuzz_${reader} PRIVATE motid_model_fuzz)
   else()
     target_link_libraries(fuzz_${reader} PRIVATE motid_io_fuzz)
@@ -79,3 +80,25 @@ foreach(reader trc c3d c3d_force_plate marker_set opensim_table csv urdf)
     -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
   target_link_options(fuzz_${reader} PRIVATE -fsanitize=fuzzer,${sanitizers})
 endforeach()
+
+# The config layer of the motid command (apps/motid: config.cc and the request readers of excite,
+# optimize, calibrate and dynamics). Only these sources are instrumented; the libraries below
+# them come from an installed motid (CMAKE_PREFIX_PATH; tools/fuzz builds and installs them), so
+# the harness does not rebuild the whole project with clang.
+find_package(motid CONFIG QUIET)
+if(motid_FOUND)
+  find_package(CLI11 CONFIG REQUIRED)
+  set(app_dir "${motid_root}/apps/motid")
+  add_executable(fuzz_config config_fuzzer.cc "${app_dir}/config.cc" "${app_dir}/common.cc"
+    "${app_dir}/parameters_config.cc" "${app_dir}/excite_config.cc"
+    "${app_dir}/optimize_config.cc" "${app_dir}/calibrate_config.cc"
+    "${app_dir}/dynamics_config.cc")
+  target_include_directories(fuzz_config PRIVATE "${app_dir}")
+  target_link_libraries(fuzz_config PRIVATE motid::cmtm motid::io motid::motion motid::viz
+    motid::ident motid::calib motid::excite motid::dynamics CLI11::CLI11 yaml-cpp)
+  target_compile_options(fuzz_config PRIVATE -fsanitize=fuzzer,${sanitizers}
+    -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  target_link_options(fuzz_config PRIVATE -fsanitize=fuzzer,${sanitizers})
+else()
+  message(STATUS "fuzz_config: no installed motid found (set CMAKE_PREFIX_PATH); not built")
+endif()
