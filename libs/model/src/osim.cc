@@ -14,6 +14,7 @@
 
 #include "motid/core/error.h"
 #include "osim_internal.h"
+#include "urdf_internal.h"
 
 namespace motid {
 
@@ -607,6 +608,7 @@ class Reader {
 }  // namespace
 
 OsimModel ParseOsim(const std::string& xml, const std::string& display_name) {
+  internal::CheckXmlEncoding(xml, display_name, "an .osim file");
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
   if (doc.Error())

@@ -44,5 +44,10 @@ std::string ReadUrdfText(const std::string& path);
 
 /// Throws motid::Error naming `display_name` if `text` is empty (blank) or holds a NUL byte.
 void CheckUrdfText(const std::string& text, const std::string& display_name);
+/// Throws motid::Error unless `text` is free of NUL bytes and well-formed UTF-8: TinyXML reads a
+/// UTF-8 sequence by its lead byte and runs past the end of a broken one. `kind` names what the
+/// file should be in the message ("a URDF file", "an .osim file").
+void CheckXmlEncoding(const std::string& text, const std::string& display_name,
+                      const std::string& kind);
 
 }  // namespace motid::internal

@@ -153,15 +153,20 @@ std::string ReadUrdfText(const std::string& path) {
 void CheckUrdfText(const std::string& text, const std::string& display_name) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos)
     throw Error(display_name + ": the document is empty (a URDF file holds a <robot> element)");
+  CheckXmlEncoding(text, display_name, "a URDF file");
+}
+
+void CheckXmlEncoding(const std::string& text, const std::string& display_name,
+                      const std::string& kind) {
   const std::size_t nul = text.find('\0');
   if (nul != std::string::npos)
-    throw Error(display_name + ": not a text file (byte " + std::to_string(nul) +
-                " is 0x00); a URDF file is XML text");
+    throw Error(display_name + ": not a text file (byte " + std::to_string(nul) + " is 0x00); " +
+                kind + " is XML text");
   // The XML parsers read UTF-8 sequences by their lead byte: a broken sequence (Latin-1 text,
   // a truncated file) would be read past.
   if (const std::optional<std::size_t> bad = FirstInvalidUtf8(text))
-    throw Error(display_name + ": not UTF-8 text (byte " + std::to_string(*bad) +
-                "); a URDF file is XML text in UTF-8");
+    throw Error(display_name + ": not UTF-8 text (byte " + std::to_string(*bad) + "); " + kind +
+                " is XML text in UTF-8");
 }
 
 }  // namespace internal

@@ -321,6 +321,13 @@ TEST(Osim, ErrorsNameFileLineAndElement) {
 <socket_child_frame>/bodyset/nobody</socket_child_frame><coordinates>)" +
                        Coordinate("a") + "</coordinates></PinJoint>"),
               "frame '/bodyset/nobody' is neither a body nor one of its frames");
+  // TinyXML reads a UTF-8 sequence by its lead byte and ran past the end of a broken one.
+  ExpectError(
+      "<?xml v\xaf"
+      "ersion?><OpenSimDocument/>",
+      "bad.osim: not UTF-8 text (byte 7); an .osim file is XML text in UTF-8");
+  ExpectError(std::string("<OpenSimDocument>\0</OpenSimDocument>", 36),
+              "bad.osim: not a text file (byte 17 is 0x00)");
 }
 
 // Written as OpenSim 4 and read back: same coordinates (names, defaults, flags), same marker
