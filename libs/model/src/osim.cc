@@ -109,6 +109,7 @@ Joint Simplified(const CoupledJoint& j, int n) {
       return j;
     }
   }
+  if (moving < 0) return j;  // the coordinate drives no axis: keep the joint as it is
   if (moving < 3) return RevoluteJoint{j.axes[moving].axis};
   return PrismaticJoint{j.axes[moving].axis};
 }

@@ -330,6 +330,15 @@ TEST(Osim, ErrorsNameFileLineAndElement) {
               "bad.osim: not a text file (byte 17 is 0x00)");
 }
 
+// A coordinate that drives no axis of its CustomJoint is an error, not an index of -1 into the
+// axis list (the simplification to a revolute or prismatic joint did that first).
+TEST(Osim, ACoordinateThatDrivesNoAxisIsAnError) {
+  ExpectError(Document(R"(<CustomJoint name="j">)" + Frames() + "<coordinates>" + Coordinate("a") +
+                       R"(</coordinates><SpatialTransform>
+<TransformAxis name="rotation1"><axis>0 0 1</axis></TransformAxis></SpatialTransform></CustomJoint>)"),
+              "coordinate 0 drives no axis");
+}
+
 // Written as OpenSim 4 and read back: same coordinates (names, defaults, flags), same marker
 // positions and the same inverse dynamics at random states.
 void ExpectSameModel(const OsimModel& a, const OsimModel& b, const std::string& what) {
