@@ -449,11 +449,12 @@ OptimizeRequest ResolveOptimizeRequest(const OptimizeArgs& args) {
   for (std::size_t i = 0; i < terms.size(); ++i) {
     const YAML::Node time = terms[i]["time"];
     if (!time) continue;
-    const double t = r.Number(time, "terms[" + std::to_string(i) + "].time");
+    const std::string key = std::string("terms[").append(std::to_string(i)).append("].time");
+    const double t = r.Number(time, key);
     if (t < t0 - 1e-9 || t > t1 + 1e-9)
-      throw Error(r.Where(time, "terms[" + std::to_string(i) + "].time") + ": " +
-                  FormatShortest(t) + " s is outside the trajectory's time grid [" +
-                  FormatShortest(t0) + ", " + FormatShortest(t1) + "] s");
+      throw Error(r.Where(time, key) + ": " + FormatShortest(t) +
+                  " s is outside the trajectory's time grid [" + FormatShortest(t0) + ", " +
+                  FormatShortest(t1) + "] s");
   }
   if (root["solver"]) ParseSolver(r, root["solver"], &req);
   if (root["output"]) ParseOutput(r, root["output"], &req);

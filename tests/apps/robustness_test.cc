@@ -158,7 +158,7 @@ TEST_F(AppTest, TerminatingSignalsExitCleanly) {
         "long.yaml",
         "model: serial3\ntrajectory: {kind: fourier, duration: 4, harmonics: 3}\nlimits: "
         "{q_lower: -1.5, q_upper: 1.5}\nsolver: {starts: 50, max_iterations: 5000}\n");
-    const fs::path out = dir_ / ("out" + std::to_string(sig));
+    const fs::path out = dir_ / std::string("out").append(std::to_string(sig));
     const pid_t pid = Start({"excite", config.string(), "--out", out.string()});
     // The output folder appears once the request is read, long after main installed the
     // handlers; a loaded machine may take a while to get there.
