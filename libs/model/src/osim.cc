@@ -327,6 +327,10 @@ class Reader {
       const char* name = c->Attribute("name");
       if (name == nullptr) throw Error(doc_.At(c) + ": coordinate without a name");
       oc.name = name;
+      // Axes list their coordinates separated by blanks: a name with a blank or empty could
+      // not be named there (and would not read back from a written model).
+      if (oc.name.empty() || oc.name.find_first_of(" \t\r\n") != std::string::npos)
+        throw Error(doc_.At(c) + ": coordinate name '" + oc.name + "' is empty or holds a blank");
       oc.default_value = doc_.Number(c, "default_value", 0.0);
       const std::vector<double> r = doc_.Numbers(c, "range", -1);
       if (r.size() == 2) oc.range_min = r[0], oc.range_max = r[1];

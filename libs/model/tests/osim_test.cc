@@ -337,6 +337,9 @@ TEST(Osim, ACoordinateThatDrivesNoAxisIsAnError) {
                        R"(</coordinates><SpatialTransform>
 <TransformAxis name="rotation1"><axis>0 0 1</axis></TransformAxis></SpatialTransform></CustomJoint>)"),
               "coordinate 0 drives no axis");
+  ExpectError(Document("<PinJoint name=\"j\">" + Frames() + "<coordinates>" + Coordinate("a b") +
+                       "</coordinates></PinJoint>"),
+              "coordinate name 'a b' is empty or holds a blank");
 }
 
 // Written as OpenSim 4 and read back: same coordinates (names, defaults, flags), same marker
