@@ -186,7 +186,7 @@ int Run(const CalibrateArgs& args) {
   if (!args.common.out_dir.empty()) PrepareOutputDirectory(args.common.out_dir, "--out");
   ProgressReporter reporter(&std::cerr, StderrProgressOptions(std::string("motid ").append(kName)));
   const CalibrateOutcome o = RunCalibration(
-      r, args.max_frames, [&reporter](const std::string& line) { reporter.Message(line); },
+      r, r.max_frames, [&reporter](const std::string& line) { reporter.Message(line); },
       &reporter);
   reporter.Finish();
   const Skeleton& skeleton = o.skeleton;
@@ -312,10 +312,15 @@ int Run(const CalibrateArgs& args) {
 SubcommandAction AddCalibrateCommand(CLI::App* command) {
   auto args = std::make_shared<CalibrateArgs>();
   AddCommonOptions(command, &args->common);
-  command->add_option("--frames", args->max_frames,
-                      "use only the first N frames of the motion's time range (0: all)");
-  command->add_option("--threads", args->threads,
-                      "worker threads of the inverse kinematics (overrides ik.threads)");
+  command
+      ->add_option("--frames", args->max_frames,
+                   "use only the first N frames of the motion's time range (0: all; overrides "
+                   "max_frames)")
+      ->type_name("N");
+  command
+      ->add_option("--threads", args->threads,
+                   "worker threads of the inverse kinematics (overrides ik.threads)")
+      ->type_name("N");
   command->add_flag("--no-video", args->no_video, "skip the skeleton video");
   return [args] { return Run(*args); };
 }

@@ -2,7 +2,7 @@
 # No dependencies but the standard library and Eigen (headers only, for the JSON number arrays).
 motid_add_library(core
   SOURCES src/atomic_file.cc src/format.cc src/json_writer.cc src/progress.cc
-          src/text_file.cc
+          src/temporary_files.cc src/text_file.cc
   PUBLIC_DEPS Eigen3::Eigen)
 
 if(MOTID_BUILD_TESTS)

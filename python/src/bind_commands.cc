@@ -73,8 +73,9 @@ VectorX Column(const std::vector<double>& v) {
 py::tuple Calibrate(const std::string& config_path, int frames, int threads, const Log& log) {
   app::CalibrateArgs args;
   args.common.config_path = config_path;
-  args.max_frames = frames;
-  args.threads = threads;
+  // Overrides of config keys as text, checked by the config layer; 0 leaves the key alone.
+  if (frames > 0) args.max_frames = std::to_string(frames);
+  if (threads > 0) args.threads = std::to_string(threads);
   args.no_video = true;
   std::optional<app::CalibrateRequest> r;
   std::optional<app::CalibrateOutcome> o;
@@ -82,7 +83,7 @@ py::tuple Calibrate(const std::string& config_path, int frames, int threads, con
   {
     py::gil_scoped_release release;
     r.emplace(app::ReadCalibrateRequest(args));
-    o.emplace(app::RunCalibration(*r, args.max_frames, ToPython(log)));
+    o.emplace(app::RunCalibration(*r, r->max_frames, ToPython(log)));
     summary = SummaryJson([&](JsonWriter* json) {
       WriteCalibrateSummary(o->skeleton, o->options, o->result, o->residuals, json);
     });

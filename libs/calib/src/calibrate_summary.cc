@@ -79,8 +79,17 @@ void WriteCalibrateSummary(const Skeleton& skeleton, const CalibrateSubjectOptio
   json->Member("frames", F);
   json->Member("mean_frame_rms_m", MeanOfFinite(residuals.rms));
   json->Member("mean_frame_max_m", MeanOfFinite(residuals.max));
-  json->Member("max_frame_rms_m",
-               F > 0 ? *std::max_element(residuals.rms.begin(), residuals.rms.end()) : kNaN);
+  // Over the frames with at least one weighted marker observed (a frame without any has no
+  // RMS): max_element over NaNs would depend on where they are, and give null.
+  double max_rms = 0.0;
+  int observed_frames = 0;
+  for (double x : residuals.rms)
+    if (std::isfinite(x)) {
+      max_rms = std::max(max_rms, x);
+      ++observed_frames;
+    }
+  json->Member("max_frame_rms_m", max_rms);
+  json->Member("frames_with_markers", observed_frames);
   json->Member("mean_lower_body_rms_m", MeanOfFinite(residuals.lower_rms));
   json->Member("mean_lower_body_max_m", MeanOfFinite(residuals.lower_max));
   json->Member("underdetermined_frames", residuals.underdetermined_frames);

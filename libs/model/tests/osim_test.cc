@@ -321,6 +321,25 @@ TEST(Osim, ErrorsNameFileLineAndElement) {
 <socket_child_frame>/bodyset/nobody</socket_child_frame><coordinates>)" +
                        Coordinate("a") + "</coordinates></PinJoint>"),
               "frame '/bodyset/nobody' is neither a body nor one of its frames");
+  // TinyXML reads a UTF-8 sequence by its lead byte and ran past the end of a broken one.
+  ExpectError(
+      "<?xml v\xaf"
+      "ersion?><OpenSimDocument/>",
+      "bad.osim: not UTF-8 text (byte 7); an .osim file is XML text in UTF-8");
+  ExpectError(std::string("<OpenSimDocument>\0</OpenSimDocument>", 36),
+              "bad.osim: not a text file (byte 17 is 0x00)");
+}
+
+// A coordinate that drives no axis of its CustomJoint is an error, not an index of -1 into the
+// axis list (the simplification to a revolute or prismatic joint did that first).
+TEST(Osim, ACoordinateThatDrivesNoAxisIsAnError) {
+  ExpectError(Document(R"(<CustomJoint name="j">)" + Frames() + "<coordinates>" + Coordinate("a") +
+                       R"(</coordinates><SpatialTransform>
+<TransformAxis name="rotation1"><axis>0 0 1</axis></TransformAxis></SpatialTransform></CustomJoint>)"),
+              "coordinate 0 drives no axis");
+  ExpectError(Document("<PinJoint name=\"j\">" + Frames() + "<coordinates>" + Coordinate("a b") +
+                       "</coordinates></PinJoint>"),
+              "coordinate name 'a b' is empty or holds a blank");
 }
 
 // Written as OpenSim 4 and read back: same coordinates (names, defaults, flags), same marker
