@@ -26,7 +26,7 @@ from ._pipelines import (Result, calibrate, dynamics, excite, identify,  # noqa:
 
 # Built-in models by name, as the motid command accepts them in configs (--model).
 _MODEL_SPEC_HELP = "spherical5, humanoid, serialN or random:N:SEED"
-_MAX_BUILTIN_LINKS = 100000
+_MAX_BUILTIN_LINKS = 10000  # kMaxBuiltinLinks of apps/motid/config.h (test_same_as_cli checks)
 
 
 def _builtin_model(spec, what="model"):

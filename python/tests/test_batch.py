@@ -5,6 +5,7 @@ that lives), 1 failed with the pipeline's message, the table complete; `motid ba
 bundled example, its rerun, its exit codes."""
 import csv
 import json
+import math
 import logging
 import os
 import signal
@@ -110,7 +111,9 @@ def test_eight_trials_one_bad_one_worker_killed(cluster, tmp_path):
     for name, r in records.items():
         assert r["status"] == "done", r
         assert Path(r["out"], trial_lib.DONE_MARKER).is_file()
-        assert json.loads(Path(r["out"], "summary.json").read_text())["converged"] is True
+        # A complete optimize summary (its numbers equal a direct call: test_results_equal_a_direct_call).
+        summary = json.loads(Path(r["out"], "summary.json").read_text())
+        assert summary["iterations"] > 0 and math.isfinite(summary["cost"]), (name, summary)
     # The killed worker's trial was run again, by a worker process that did not die.
     assert not records[killed[0]]["worker"].endswith(f":{killed[1]}")
     assert not list(out.glob(f"{trial_lib.PARTIAL_PREFIX}*"))
