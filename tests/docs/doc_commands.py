@@ -67,7 +67,7 @@ def strip_comment(text):
 
 
 def is_synopsis(text):
-    return bool(re.search(r"\[|\||\.\.\.|\b(CONFIG|SUB|MODEL|IN|OUT|DIR|FILE|LIST|N|F|T0)\b", text))
+    return bool(re.search(r"\[|\||\.\.\.|\b(CONFIG|MANIFEST|SUB|MODEL|IN|OUT|DIR|FILE|LIST|ADDRESS|N|F|T0)\b", text))
 
 
 def shared_dir(root):
