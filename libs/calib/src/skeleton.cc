@@ -96,6 +96,7 @@ Model Skeleton::ScaledModel(const SkeletonGeometry& geometry) const {
             : I;
     builder.AddLink(link.name, link.parent, link.joint, placement, inertia, link.joint_name);
     builder.SetLimits(i, link.limits);
+    builder.SetCoordinateNames(i, link.coordinate_names);
   }
   return builder.Finalize();
 }

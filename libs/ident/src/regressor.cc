@@ -118,6 +118,7 @@ Model ModelWithParameters(const Model& model, const Eigen::Ref<const VectorX>& p
     const Eigen::Matrix<double, 10, 1> p = phi.segment<10>(kParametersPerLink * i);
     builder.AddLink(l.name, l.parent, l.joint, l.placement, ParametersToInertia(p), l.joint_name);
     builder.SetLimits(i, l.limits);
+    builder.SetCoordinateNames(i, l.coordinate_names);
   }
   return builder.Finalize();
 }

@@ -88,6 +88,12 @@ void ModelBuilder::SetLimits(int link, const JointLimits& limits) {
   links_[link].limits = limits;
 }
 
+void ModelBuilder::SetCoordinateNames(int link, std::vector<std::string> names) {
+  if (link < 0 || link >= static_cast<int>(links_.size()))
+    throw Error("SetCoordinateNames: link index " + std::to_string(link) + " does not exist");
+  links_[link].coordinate_names = std::move(names);
+}
+
 Model ModelBuilder::Finalize() const {
   if (links_.empty()) throw Error("model '" + name_ + "' has no links");
   static std::atomic<std::uint64_t> next_id{1};
@@ -97,7 +103,7 @@ Model ModelBuilder::Finalize() const {
   m.links_ = links_;
   m.gravity_ = gravity_;
   m.children_.assign(links_.size(), {});
-  std::set<std::string> joint_names;
+  std::set<std::string> joint_names, coordinate_names;
   int nv = 0;
   for (int i = 0; i < m.num_links(); ++i) {
     Link& l = m.links_[i];
@@ -118,6 +124,14 @@ Model ModelBuilder::Finalize() const {
     l.idx_v = nv;
     l.nv = JointDof(l.joint);
     nv += l.nv;
+    if (!l.coordinate_names.empty()) {
+      if (static_cast<int>(l.coordinate_names.size()) != l.nv)
+        throw Error(where + ": " + std::to_string(l.coordinate_names.size()) +
+                    " coordinate names for a joint of " + std::to_string(l.nv) + " coordinates");
+      for (const std::string& c : l.coordinate_names)
+        if (c.empty() || !coordinate_names.insert(c).second)
+          throw Error(where + ": coordinate name '" + c + "' is empty or not unique");
+    }
     m.K_.push_back(JointMotionSubspace(l.joint));
     m.M_.push_back(I.Matrix());
     m.joint_types_.push_back(TypeOf(l.joint));

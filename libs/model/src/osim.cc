@@ -553,8 +553,12 @@ class Reader {
         const Joint joint = Simplified(j.axes, n);
         const int link = b.AddLink(j.child_body, parent == "ground" ? std::string_view() : parent,
                                    joint, placement, inertia, j.name);
-        (void)link;
-        for (const OsimCoordinate& c : j.coordinates) out->coordinates.push_back(c);
+        std::vector<std::string> names;
+        for (const OsimCoordinate& c : j.coordinates) {
+          out->coordinates.push_back(c);
+          names.push_back(c.name);
+        }
+        b.SetCoordinateNames(link, std::move(names));
         link_frame[j.child_body] = j.child_frame;
         if (!placed.insert(j.child_body).second)
           throw Error(doc_.file + ": body '" + j.child_body + "' placed twice");

@@ -93,6 +93,7 @@ class Writer {
  private:
   std::string DefaultName(int c) const {
     const Link& l = m_.model.link(m_.model.link_of_coordinate(c));
+    if (!l.coordinate_names.empty()) return l.coordinate_names[c - l.idx_v];
     return l.nv == 1 ? l.joint_name : l.joint_name + "_" + std::to_string(c - l.idx_v);
   }
 

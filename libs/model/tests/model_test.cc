@@ -2,6 +2,7 @@
 
 #include "motid/core/error.h"
 #include "motid/model/builders.h"
+#include "motid/model/coordinate_names.h"
 #include "motid/model/model.h"
 
 namespace motid {
@@ -50,6 +51,26 @@ TEST(ModelBuilder, RejectsBadInput) {
     EXPECT_NE(std::string(e.what()).find("link 'x'"), std::string::npos);
   }
   EXPECT_THROW(ModelBuilder().Finalize(), Error);
+}
+
+TEST(ModelBuilder, CoordinateNamesAreTheGivenOnesOrFollowTheJoints) {
+  ModelBuilder b;
+  b.AddLink("a", -1, SphericalJoint{}, Transform(), kUnit, "ball");
+  b.AddLink("b", 0, RevoluteJoint{}, Transform(), kUnit, "pin");
+  b.AddLink("c", 1, RevoluteJoint{}, Transform(), kUnit, "hinge");
+  EXPECT_EQ(CoordinateNames(b.Finalize()),
+            (std::vector<std::string>{"ball[0]", "ball[1]", "ball[2]", "pin", "hinge"}));
+  b.SetCoordinateNames(0, {"x", "y", "z"});
+  b.SetCoordinateNames(2, {"flexion"});
+  EXPECT_EQ(CoordinateNames(b.Finalize()),
+            (std::vector<std::string>{"x", "y", "z", "pin", "flexion"}));
+  b.SetCoordinateNames(1, {"a", "b"});  // two names for one coordinate
+  EXPECT_THROW(b.Finalize(), Error);
+  b.SetCoordinateNames(1, {"x"});  // taken by link a
+  EXPECT_THROW(b.Finalize(), Error);
+  b.SetCoordinateNames(1, {""});
+  EXPECT_THROW(b.Finalize(), Error);
+  EXPECT_THROW(b.SetCoordinateNames(7, {"q"}), Error);
 }
 
 TEST(Builders, Sizes) {

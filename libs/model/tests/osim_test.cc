@@ -21,6 +21,7 @@
 #include "motid/core/error.h"
 #include "motid/io/opensim_table.h"
 #include "motid/model/builders.h"
+#include "motid/model/coordinate_names.h"
 #include "motid/model/model_file.h"
 #include "motid/model/osim.h"
 #include "motid/spatial/so3.h"
@@ -107,6 +108,10 @@ TEST(Osim, ReadsTheSharedModelsOfEveryVersion) {
     for (const OsimCoordinate& oc : m.coordinates) has = has || oc.name == c.coordinate;
     EXPECT_TRUE(has) << c.file << " " << c.coordinate;
     EXPECT_FALSE(m.ignored.empty()) << c.file << ": muscles are reported as ignored";
+    // The model names its coordinates as OpenSim does, in q order.
+    const std::vector<std::string> names = CoordinateNames(m.model);
+    ASSERT_EQ(names.size(), m.coordinates.size()) << c.file;
+    for (const OsimCoordinate& oc : m.coordinates) EXPECT_EQ(names[oc.index], oc.name) << c.file;
   }
   if (found == 0) GTEST_SKIP() << "no shared .osim file found (set MOTID_SHARED)";
 }

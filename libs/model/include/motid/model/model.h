@@ -32,6 +32,9 @@ struct Link {
   JointLimits limits;      ///< per coordinate of 1-DOF joints
   int idx_v = 0;           ///< first index of this joint in q, qd, qdd, tau
   int nv = 0;              ///< number of coordinates of the joint
+  /// One name per coordinate (OpenSim's coordinate names), or empty: the names follow from
+  /// joint_name (CoordinateNames).
+  std::vector<std::string> coordinate_names;
 };
 
 /// A tree of links, ordered so that parent(i) < i. Constant after ModelBuilder::Finalize().
@@ -127,6 +130,9 @@ class ModelBuilder {
 
   void SetGravity(const Vector3& g) { gravity_ = g; }
   void SetLimits(int link, const JointLimits& limits);
+  /// Names the coordinates of `link`'s joint (one per coordinate, checked by Finalize); they
+  /// must be unique in the model.
+  void SetCoordinateNames(int link, std::vector<std::string> names);
   int num_links() const { return static_cast<int>(links_.size()); }
 
   /// Validates and freezes the tree.
