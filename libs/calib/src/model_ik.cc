@@ -124,6 +124,8 @@ ModelIkResult SolveModelIk(const ModelIkProblem& p, const MarkerTrajectories& ma
   out.q.resize(frames.size(), nv);
   out.marker_rms.resize(frames.size());
   out.marker_max.resize(frames.size());
+  out.marker_error.setConstant(static_cast<int>(frames.size()), M, std::nan(""));
+  out.iterations.setZero(static_cast<int>(frames.size()));
   Frame frame{
       p, marker_column, free, Data(model), {}, {}, VectorX::Zero(nv), std::vector<int>(nv, -1)};
   for (std::size_t k = 0; k < free.size(); ++k) frame.column_of[free[k]] = static_cast<int>(k);
@@ -134,7 +136,9 @@ ModelIkResult SolveModelIk(const ModelIkProblem& p, const MarkerTrajectories& ma
     const VectorX yv = y;
     double cost = frame.Evaluate(q, yv, true);
     double lambda = 1e-6;
+    int iterations = 0;
     for (int it = 0; it < options.max_iterations; ++it) {
+      ++iterations;
       const MatrixX H = frame.J.transpose() * frame.J;
       const VectorX g = frame.J.transpose() * frame.r;
       MatrixX Hd = H;
@@ -155,15 +159,19 @@ ModelIkResult SolveModelIk(const ModelIkProblem& p, const MarkerTrajectories& ma
         if (lambda > 1e12) break;
       }
     }
+    out.iterations[static_cast<int>(i)] = iterations;
     out.time[i] = markers.time[frames[i]];
     out.q.row(i) = q.transpose();
-    // Marker errors of the weighted markers observed in the frame.
+    // Marker errors of the weighted markers observed in the frame, at the solution (a rejected
+    // last trial step leaves its residuals in frame.r).
+    frame.Evaluate(q, yv, false);
     double sum = 0.0, worst = 0.0;
     int count = 0;
     for (int m = 0; m < M; ++m) {
       const int col = marker_column[m];
       if (col < 0 || !yv.segment<3>(3 * col).allFinite()) continue;
       const double e = frame.r.segment<3>(3 * m).norm() / std::sqrt(p.marker_weight[m]);
+      out.marker_error(static_cast<int>(i), m) = e;
       sum += e * e;
       worst = std::max(worst, e);
       ++count;

@@ -84,6 +84,22 @@ TEST(ModelIk, Subject01Walk1MatchesOpenSim) {
     ++f;
   }
   EXPECT_EQ(f, ik.marker_rms.size());
+  // The per-marker distances make up the per-frame RMS and max.
+  ASSERT_EQ(ik.marker_error.rows(), ik.q.rows());
+  ASSERT_EQ(ik.marker_error.cols(), static_cast<int>(problem.marker_names.size()));
+  for (int k = 0; k < ik.q.rows(); ++k) {
+    double sum = 0.0, worst = 0.0;
+    int n = 0;
+    for (int m = 0; m < ik.marker_error.cols(); ++m)
+      if (std::isfinite(ik.marker_error(k, m))) {
+        sum += ik.marker_error(k, m) * ik.marker_error(k, m);
+        worst = std::max(worst, ik.marker_error(k, m));
+        ++n;
+      }
+    EXPECT_NEAR(std::sqrt(sum / n), ik.marker_rms[k], 1e-15) << k;
+    EXPECT_EQ(worst, ik.marker_max[k]) << k;
+    EXPECT_GT(ik.iterations[k], 0) << k;
+  }
   std::cout << "per-frame marker RMS within " << worst * 1e3 << " mm of OpenSim's\n";
   // The .mot table as OpenSim writes it: same labels, degrees.
   const TimeTable mot = IkCoordinatesTable(model, ik);

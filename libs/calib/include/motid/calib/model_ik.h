@@ -50,6 +50,10 @@ struct ModelIkResult {
   MatrixX q;           ///< F x nv
   VectorX marker_rms;  ///< F, root mean square of the weighted markers' distances [m]
   VectorX marker_max;  ///< F, largest distance [m]
+  /// F x M, the distance of each weighted marker (ModelIkProblem::marker_names) to its
+  /// measurement [m]; NaN where the marker is not observed in the frame.
+  MatrixX marker_error;
+  Eigen::VectorXi iterations;  ///< F, Levenberg-Marquardt iterations of each frame
 };
 
 /// Solves the frames of `markers` with time in [t0, t1] (labels matched to marker names),
