@@ -24,7 +24,7 @@ if(TARGET motid)
   motid_add_test(app_test
     SOURCES apps/app_runner.cc apps/command_and_eval_test.cc apps/jacobian_test.cc
             apps/convert_test.cc apps/render_test.cc apps/optimize_test.cc apps/identify_test.cc
-            apps/calibrate_test.cc apps/excite_test.cc apps/dynamics_test.cc
+            apps/calibrate_test.cc apps/excite_test.cc apps/dynamics_test.cc apps/osim_test.cc
     DEPS motid::cmtm motid::io motid_simulated_mocap yaml-cpp LABELS app)
   target_compile_definitions(app_test PRIVATE MOTID_APP_PATH="$<TARGET_FILE:motid>"
                                               MOTID_PROJECT_VERSION="${PROJECT_VERSION}")

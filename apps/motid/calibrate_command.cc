@@ -23,6 +23,7 @@
 #include "motid/calib/calibrate_subject.h"
 #include "motid/calib/calibration.h"
 #include "motid/calib/inverse_kinematics.h"
+#include "motid/calib/model_ik.h"
 #include "motid/calib/skeleton.h"
 #include "motid/cmtm/data.h"
 #include "motid/cmtm/kinematics.h"
@@ -35,6 +36,7 @@
 #include "motid/io/opensim_table.h"
 #include "motid/io/trc.h"
 #include "motid/model/coordinate_names.h"
+#include "motid/model/osim.h"
 #include "motid/model/urdf.h"
 #include "motid/viz/camera.h"
 #include "motid/viz/image.h"
@@ -166,9 +168,184 @@ void WriteVideo(const CalibrateRequest& r, const Model& model, const Skeleton& s
   Progress(kName, "wrote " + writer.Describe());
 }
 
+// Per marker (column of an F x M error table, NaN where unobserved): RMS, max and frames seen.
+struct MarkerColumns {
+  std::vector<double> rms, max;
+  std::vector<int> frames;
+};
+
+MarkerColumns ColumnStats(const MatrixX& errors) {
+  const int M = static_cast<int>(errors.cols());
+  MarkerColumns c{std::vector<double>(M, kNaN), std::vector<double>(M, kNaN),
+                  std::vector<int>(M, 0)};
+  for (int m = 0; m < M; ++m) {
+    double sq = 0.0;
+    for (int f = 0; f < errors.rows(); ++f) {
+      const double e = errors(f, m);
+      if (!std::isfinite(e)) continue;
+      sq += e * e;
+      ++c.frames[m];
+      c.max[m] = std::isnan(c.max[m]) ? e : std::max(c.max[m], e);
+    }
+    if (c.frames[m] > 0) c.rms[m] = std::sqrt(sq / c.frames[m]);
+  }
+  return c;
+}
+
+// markers.csv (every error) and marker_summary.csv (per marker) of the weighted markers.
+void WriteMarkerTables(const fs::path& out, const VectorX& time, const MatrixX& errors,
+                       const MarkerColumns& stats, const std::vector<std::string>& names,
+                       const VectorX& weights) {
+  std::ostringstream s, t;
+  s << "time,marker,error_m\n";
+  t << "marker,rms_m,max_m,frames\n";
+  for (int f = 0; f < errors.rows(); ++f)
+    for (int m = 0; m < errors.cols(); ++m)
+      if (weights[m] > 0.0)
+        s << FormatShortest(time[f]) << "," << names[m] << "," << Cell(errors(f, m)) << "\n";
+  for (int m = 0; m < errors.cols(); ++m)
+    if (weights[m] > 0.0)
+      t << names[m] << "," << Cell(stats.rms[m]) << "," << Cell(stats.max[m]) << ","
+        << stats.frames[m] << "\n";
+  WriteFileAtomically(out / "markers.csv", s.str());
+  WriteFileAtomically(out / "marker_summary.csv", t.str());
+}
+
+// Per frame of an F x M error table: the statistics and their series.
+struct FrameSeries {
+  std::vector<FrameStats> stats;
+  std::vector<double> rms, max, lower_rms, lower_max;
+};
+
+FrameSeries SeriesOf(const MatrixX& errors, const std::vector<bool>& lower) {
+  FrameSeries s;
+  for (int f = 0; f < errors.rows(); ++f) {
+    s.stats.push_back(Stats(errors.row(f).transpose(), lower));
+    s.rms.push_back(s.stats.back().rms);
+    s.max.push_back(s.stats.back().max);
+    s.lower_rms.push_back(s.stats.back().lower_rms);
+    s.lower_max.push_back(s.stats.back().lower_max);
+  }
+  return s;
+}
+
+// The summary members of both modes: frame means and the per-marker object.
+void WriteFrameMeans(JsonWriter* json, const FrameSeries& s) {
+  json->Member("frames", static_cast<int>(s.rms.size()));
+  json->Member("mean_frame_rms_m", Mean(s.rms));
+  json->Member("mean_frame_max_m", Mean(s.max));
+  json->Member("max_frame_rms_m", *std::max_element(s.rms.begin(), s.rms.end()));
+  json->Member("mean_lower_body_rms_m", Mean(s.lower_rms));
+  json->Member("mean_lower_body_max_m", Mean(s.lower_max));
+}
+
+void WriteMarkerMembers(JsonWriter* json, const MarkerColumns& c,
+                        const std::vector<std::string>& names, const VectorX& weights) {
+  json->Key("markers");
+  json->BeginObject();
+  for (std::size_t m = 0; m < names.size(); ++m) {
+    if (!(weights[static_cast<int>(m)] > 0.0)) continue;
+    json->Key(names[m]);
+    json->BeginObject();
+    json->Member("rms_m", c.rms[m]);
+    json->Member("max_m", c.max[m]);
+    json->Member("frames", c.frames[m]);
+    json->EndObject();
+  }
+  json->EndObject();
+}
+
+// IK on an .osim model as it is (no calibration), with OpenSim's IK semantics (model_ik.h):
+// the angles as OpenSim writes them (angles.mot in degrees), the model again as model.osim.
+int RunModelIk(const CalibrateArgs& args, const CalibrateRequest& r) {
+  const OsimModel& osim = *r.osim;
+  for (const std::string& line : osim.ignored) Progress(kName, line);
+  if (!IsMarkerFile(r.motion.file))
+    throw Error(r.motion.where + ": " + r.motion.file.string() + ": expected a .trc or .c3d file");
+  MarkerTrajectories markers = ReadMarkerFile(r.motion.file);
+  for (std::string& label : markers.labels)
+    if (const auto it = r.marker_map.find(label); it != r.marker_map.end()) label = it->second;
+  double t0 = -kInf, t1 = kInf;
+  if (r.motion.time) t0 = (*r.motion.time)[0], t1 = (*r.motion.time)[1];
+  if (args.max_frames > 0) {
+    int seen = 0;
+    for (int f = 0; f < markers.num_frames(); ++f)
+      if (markers.time[f] >= t0 - 1e-9 && markers.time[f] <= t1 + 1e-9 && ++seen == args.max_frames)
+        t1 = std::min(t1, markers.time[f]);
+  }
+  const ModelIkProblem problem = MakeModelIkProblem(osim, r.osim_ik);
+  int found = 0;
+  for (const std::string& name : problem.marker_names) found += markers.Find(name) >= 0;
+  if (found == 0)
+    throw Error(r.motion.where + ": " + r.motion.file.string() +
+                ": no label matches a weighted marker of the model (see marker_map)");
+  Progress(kName, std::to_string(found) + " of " + std::to_string(problem.marker_names.size()) +
+                      " weighted markers in " + r.motion.file.filename().string() + ", " +
+                      std::to_string(problem.tasks.size()) + " coordinate task(s)");
+  ModelIkResult ik;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    ik = SolveModelIk(problem, markers, t0, t1, r.model_ik);
+  } catch (const Error& e) {
+    throw Error(r.motion.where + ": " + r.motion.file.string() + ": " + e.what());
+  }
+  const double ik_time =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const int F = static_cast<int>(ik.time.size()), M = static_cast<int>(problem.marker_names.size());
+  const double fps = F / std::max(ik_time, 1e-9);
+  std::vector<bool> lower(M);
+  for (int m = 0; m < M; ++m) lower[m] = r.upper_body.count(problem.marker_names[m]) == 0;
+  const FrameSeries series = SeriesOf(ik.marker_error, lower);
+  const std::vector<double>&rms = series.rms, &max = series.max;
+  std::ostringstream report;
+  report << std::setprecision(4) << "IK on " << r.osim->model.name() << ": motion frames " << F
+         << ", mean frame RMS " << 100.0 * Mean(rms) << " cm, max frame RMS "
+         << 100.0 * *std::max_element(rms.begin(), rms.end()) << " cm, mean frame max "
+         << 100.0 * Mean(max) << " cm\n"
+         << "IK " << ik_time << " s (" << fps << " frames/s, 1 thread)\n";
+  std::cout << report.str();
+  if (args.common.out_dir.empty()) return kExitSuccess;
+  const fs::path out = args.common.out_dir;
+  WriteOpenSimTable(out / "angles.mot", IkCoordinatesTable(osim, ik));
+  WriteOsim(osim, out / "model.osim");
+  {
+    std::ostringstream s;
+    s << "time,rms_m,max_m,lower_body_rms_m,lower_body_max_m,iterations\n";
+    for (int f = 0; f < F; ++f)
+      s << FormatShortest(ik.time[f]) << "," << Cell(rms[f]) << "," << Cell(max[f]) << ","
+        << Cell(series.lower_rms[f]) << "," << Cell(series.lower_max[f]) << "," << ik.iterations[f]
+        << "\n";
+    WriteFileAtomically(out / "frames.csv", s.str());
+  }
+  const MarkerColumns per_marker = ColumnStats(ik.marker_error);
+  WriteMarkerTables(out, ik.time, ik.marker_error, per_marker, problem.marker_names,
+                    problem.marker_weight);
+  {
+    std::ostringstream s;
+    JsonWriter json(&s);
+    json.BeginObject();
+    json.Member("mode", "ik");
+    WriteFrameMeans(&json, series);
+    json.Member("ik_wall_time_s", ik_time);
+    json.Member("ik_frames_per_second", fps);
+    json.Member("ik_threads", 1);
+    json.Member("ik_mean_iterations", ik.iterations.cast<double>().mean());
+    json.Member("time_s", ik.time);
+    json.Member("frame_rms_m", ik.marker_rms);
+    json.Member("frame_max_m", ik.marker_max);
+    WriteMarkerMembers(&json, per_marker, problem.marker_names, problem.marker_weight);
+    json.EndObject();
+    s << "\n";
+    WriteFileAtomically(out / "summary.json", s.str());
+  }
+  Progress(kName, "wrote " + out.string());
+  return kExitSuccess;
+}
+
 int Run(const CalibrateArgs& args) {
   CalibrateRequest r = ReadCalibrateRequest(args);
   if (!args.common.out_dir.empty()) PrepareOutputDirectory(args.common.out_dir, "--out");
+  if (r.osim) return RunModelIk(args, r);
   const Skeleton skeleton(r.model, r.markers);
   const int M = skeleton.num_markers();
 
@@ -211,30 +388,13 @@ int Run(const CalibrateArgs& args) {
   // Statistics.
   std::vector<bool> lower(M);
   for (int m = 0; m < M; ++m) lower[m] = r.upper_body.count(r.markers.markers[m].name) == 0;
-  std::vector<FrameStats> stats(F);
-  std::vector<double> rms(F), max(F), lower_rms(F), lower_max(F);
+  const FrameSeries series = SeriesOf(ik.marker_error, lower);
+  const std::vector<FrameStats>& stats = series.stats;
+  const std::vector<double>&rms = series.rms, &max = series.max, &lower_rms = series.lower_rms,
+        &lower_max = series.lower_max;
   int underdetermined_frames = 0;
-  for (int f = 0; f < F; ++f) {
-    stats[f] = Stats(ik.marker_error.row(f).transpose(), lower);
-    rms[f] = stats[f].rms;
-    max[f] = stats[f].max;
-    lower_rms[f] = stats[f].lower_rms;
-    lower_max[f] = stats[f].lower_max;
-    underdetermined_frames += !ik.underdetermined_bodies[f].empty();
-  }
-  std::vector<double> marker_rms(M, kNaN), marker_max(M, kNaN);
-  std::vector<int> marker_frames(M, 0);
-  for (int m = 0; m < M; ++m) {
-    double sq = 0.0;
-    for (int f = 0; f < F; ++f) {
-      const double e = ik.marker_error(f, m);
-      if (!std::isfinite(e)) continue;
-      sq += e * e;
-      ++marker_frames[m];
-      marker_max[m] = std::isnan(marker_max[m]) ? e : std::max(marker_max[m], e);
-    }
-    if (marker_frames[m] > 0) marker_rms[m] = std::sqrt(sq / marker_frames[m]);
-  }
+  for (int f = 0; f < F; ++f) underdetermined_frames += !ik.underdetermined_bodies[f].empty();
+  const MarkerColumns per_marker = ColumnStats(ik.marker_error);
   const Model calibrated_model = skeleton.ScaledModel(geometry);
   const MarkerSet calibrated_markers = skeleton.ScaledMarkers(geometry);
 
@@ -285,33 +445,14 @@ int Run(const CalibrateArgs& args) {
     }
     WriteFileAtomically(out / "frames.csv", s.str());
   }
-  {
-    std::ostringstream s;
-    s << "time,marker,error_m\n";
-    for (int f = 0; f < F; ++f)
-      for (int m = 0; m < M; ++m)
-        if (motion_weights[m] > 0.0)
-          s << FormatShortest(motion.time[f]) << "," << r.markers.markers[m].name << ","
-            << Cell(ik.marker_error(f, m)) << "\n";
-    WriteFileAtomically(out / "markers.csv", s.str());
-    std::ostringstream t;
-    t << "marker,rms_m,max_m,frames\n";
-    for (int m = 0; m < M; ++m)
-      if (motion_weights[m] > 0.0)
-        t << r.markers.markers[m].name << "," << Cell(marker_rms[m]) << "," << Cell(marker_max[m])
-          << "," << marker_frames[m] << "\n";
-    WriteFileAtomically(out / "marker_summary.csv", t.str());
-  }
+  std::vector<std::string> names;
+  for (const Marker& m : r.markers.markers) names.push_back(m.name);
+  WriteMarkerTables(out, motion.time, ik.marker_error, per_marker, names, motion_weights);
   {
     std::ostringstream s;
     JsonWriter json(&s);
     json.BeginObject();
-    json.Member("frames", F);
-    json.Member("mean_frame_rms_m", Mean(rms));
-    json.Member("mean_frame_max_m", Mean(max));
-    json.Member("max_frame_rms_m", *std::max_element(rms.begin(), rms.end()));
-    json.Member("mean_lower_body_rms_m", Mean(lower_rms));
-    json.Member("mean_lower_body_max_m", Mean(lower_max));
+    WriteFrameMeans(&json, series);
     json.Member("underdetermined_frames", underdetermined_frames);
     {
       // The frames in which every body is determined by its markers.
@@ -341,18 +482,7 @@ int Run(const CalibrateArgs& args) {
       if (geometry.scale[i] != Vector3::Ones())
         json.Member(r.model.link(i).name, geometry.scale[i]);
     json.EndObject();
-    json.Key("markers");
-    json.BeginObject();
-    for (int m = 0; m < M; ++m) {
-      if (motion_weights[m] <= 0.0) continue;
-      json.Key(r.markers.markers[m].name);
-      json.BeginObject();
-      json.Member("rms_m", marker_rms[m]);
-      json.Member("max_m", marker_max[m]);
-      json.Member("frames", marker_frames[m]);
-      json.EndObject();
-    }
-    json.EndObject();
+    WriteMarkerMembers(&json, per_marker, names, motion_weights);
     json.EndObject();
     s << "\n";
     WriteFileAtomically(out / "summary.json", s.str());

@@ -1,10 +1,12 @@
 #include "calibrate_config.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "motid/io/marker_set.h"
 #include "motid/model/coordinate_names.h"
+#include "motid/model/model_file.h"
 
 namespace motid::app {
 namespace {
@@ -192,6 +194,159 @@ std::vector<GeometryParameter> ReadGeometry(const Config& in, const YAML::Node& 
   return params;
 }
 
+// The weight of marker task `name` (added when the setup lacks it).
+OsimIkMarkerTask& MarkerTask(OsimIkSetup* setup, const std::string& name) {
+  for (OsimIkMarkerTask& t : setup->marker_tasks)
+    if (t.name == name) return t;
+  OsimIkMarkerTask t;
+  t.name = name;
+  setup->marker_tasks.push_back(t);
+  return setup->marker_tasks.back();
+}
+
+// IK on an .osim model as it is: the markers and coordinates are the model's, the tasks
+// OpenSim's (an IK setup file and/or the config's motion.marker_weights and coordinate_tasks).
+void ReadModelIkRequest(const Config& in, const fs::path& model_path, CalibrateRequest* r) {
+  const YAML::Node root = in.root();
+  for (const char* key : {"marker_set", "add_markers", "static", "geometry", "lab_up",
+                          "robust_loss", "calibration_iterations"})
+    if (root[key])
+      throw Error(in.Where(root[key], key) + ": '" + std::string(key) +
+                  "' is not used with an .osim model, which is taken as it is (IK only: its "
+                  "own markers, in OpenSim's ground frame); scale it in OpenSim or use a URDF");
+  LoadedModel loaded;
+  try {
+    loaded = motid::LoadModel(model_path);
+  } catch (const Error& e) {
+    throw Error(in.Where(root["model"], "model") + ": " + e.what());
+  }
+  OsimModel osim;
+  osim.model = std::move(loaded.model);
+  osim.coordinates = std::move(loaded.coordinates);
+  osim.markers = std::move(loaded.markers);
+  osim.ignored = std::move(loaded.ignored);
+  if (osim.markers.empty())
+    throw Error(in.Where(root["model"], "model") + ": the model has no markers");
+  const auto has_marker = [&](const std::string& name) {
+    return std::any_of(osim.markers.begin(), osim.markers.end(),
+                       [&](const OsimMarker& m) { return m.name == name; });
+  };
+  OsimIkSetup& setup = r->osim_ik;
+  fs::path setup_dir;
+  if (const YAML::Node s = root["ik_setup"]) {
+    const fs::path path = in.Path(s, "ik_setup");
+    try {
+      setup = ReadOsimIkSetup(path);
+    } catch (const Error& e) {
+      throw Error(in.Where(s, "ik_setup") + ": " + e.what());
+    }
+    setup_dir = path.parent_path();
+    for (const OsimIkMarkerTask& t : setup.marker_tasks)
+      if (t.apply && t.weight > 0.0 && !has_marker(t.name))
+        throw Error(in.Where(s, "ik_setup") + ": " + path.string() + ": marker task '" + t.name +
+                    "' names no marker of the model");
+  } else {
+    for (const OsimMarker& m : osim.markers) MarkerTask(&setup, m.name);  // weight 1 each
+  }
+  // The motion: the config's, else the setup's marker file and time range.
+  const YAML::Node motion = root["motion"];
+  if (motion) in.Keys(motion, "motion", {"file", "time", "marker_weights"});
+  r->motion.where = motion ? in.Where(motion, "motion") : in.path();
+  if (motion && motion["file"]) {
+    r->motion.file = in.Path(motion["file"], "motion.file");
+  } else if (!setup.marker_file.empty()) {
+    r->motion.file = (setup_dir / setup.marker_file).lexically_normal();
+  } else {
+    throw Error(in.path() + ": missing 'motion.file' (or an ik_setup naming its marker_file)");
+  }
+  if (motion && motion["time"]) {
+    r->motion.time = in.Numbers(motion["time"], "motion.time", 2, false);
+    if (!((*r->motion.time)[0] <= (*r->motion.time)[1]))
+      throw Error(in.Where(motion["time"], "motion.time") + ": start must not exceed end");
+  } else if (root["ik_setup"] && setup.start_time < setup.end_time) {
+    r->motion.time = VectorX(2);
+    *r->motion.time << setup.start_time, setup.end_time;
+  }
+  if (const YAML::Node w = motion ? motion["marker_weights"] : YAML::Node()) {
+    if (!w.IsMap())
+      throw Error(in.Where(w, "motion.marker_weights") + ": expected a mapping marker: weight");
+    if (w["default"]) {
+      const double d = in.Number(w["default"], "motion.marker_weights.default");
+      for (const OsimMarker& m : osim.markers) MarkerTask(&setup, m.name).weight = d;
+    }
+    for (const auto& entry : w) {
+      const std::string name = entry.first.Scalar(), key = "motion.marker_weights." + name;
+      if (name == "default") continue;
+      if (!has_marker(name))
+        throw Error(in.Where(entry.first, key) + ": no marker '" + name + "' in the model");
+      OsimIkMarkerTask& t = MarkerTask(&setup, name);
+      t.weight = in.Number(entry.second, key);
+      t.apply = true;
+    }
+  }
+  for (const OsimIkMarkerTask& t : setup.marker_tasks)
+    if (!(t.weight >= 0.0) || !std::isfinite(t.weight))
+      throw Error(r->motion.where + ": weight of marker '" + t.name + "' must be finite and >= 0");
+  if (const YAML::Node tasks = root["coordinate_tasks"]) {
+    if (!tasks.IsMap())
+      throw Error(in.Where(tasks, "coordinate_tasks") + ": expected coordinate: {value, weight}");
+    for (const auto& entry : tasks) {
+      const std::string name = entry.first.Scalar(), key = "coordinate_tasks." + name;
+      if (std::none_of(osim.coordinates.begin(), osim.coordinates.end(),
+                       [&](const OsimCoordinate& c) { return c.name == name; }))
+        throw Error(in.Where(entry.first, key) + ": no coordinate '" + name + "' in the model");
+      in.Keys(entry.second, key, {"value", "weight"});
+      OsimIkCoordinateTask t;
+      t.name = name;
+      if (entry.second["value"]) {
+        t.value_type = "manual_value";
+        t.value = in.Number(entry.second["value"], key + ".value");
+      }
+      if (entry.second["weight"]) t.weight = in.Number(entry.second["weight"], key + ".weight");
+      if (!(t.weight >= 0.0) || !std::isfinite(t.weight))
+        throw Error(in.Where(entry.second, key) + ": weight must be finite and >= 0");
+      std::erase_if(setup.coordinate_tasks,
+                    [&](const OsimIkCoordinateTask& c) { return c.name == name; });
+      setup.coordinate_tasks.push_back(t);
+    }
+  }
+  for (const OsimIkCoordinateTask& t : setup.coordinate_tasks)
+    if (t.apply && t.value_type == "from_file")
+      throw Error(in.Where(root["ik_setup"], "ik_setup") + ": coordinate task '" + t.name +
+                  "' takes its values from a file, which is not supported (give a value)");
+  if (const YAML::Node map = root["marker_map"]) {
+    if (!map.IsMap()) throw Error(in.Where(map, "marker_map") + ": expected label: marker");
+    for (const auto& entry : map) {
+      const std::string label = entry.first.Scalar();
+      const std::string name = in.String(entry.second, "marker_map." + label);
+      if (!has_marker(name))
+        throw Error(in.Where(entry.second, "marker_map." + label) + ": no marker '" + name +
+                    "' in the model");
+      r->marker_map[label] = name;
+    }
+  }
+  if (root["upper_body_markers"])
+    for (const std::string& name :
+         in.Strings(root["upper_body_markers"], "upper_body_markers", true)) {
+      if (!has_marker(name))
+        throw Error(in.Where(root["upper_body_markers"], "upper_body_markers") + ": no marker '" +
+                    name + "' in the model");
+      r->upper_body.insert(name);
+    }
+  if (const YAML::Node ik = root["ik"]) {
+    in.Keys(ik, "ik", {"max_iterations", "step_tolerance"});
+    if (ik["max_iterations"])
+      r->model_ik.max_iterations = in.Integer(ik["max_iterations"], "ik.max_iterations", 1);
+    if (ik["step_tolerance"]) {
+      r->model_ik.step_tolerance = in.Number(ik["step_tolerance"], "ik.step_tolerance");
+      if (!(r->model_ik.step_tolerance > 0.0))
+        throw Error(in.Where(ik["step_tolerance"], "ik.step_tolerance") + ": must be > 0");
+    }
+  }
+  r->osim = std::move(osim);
+  r->video = false;  // no skeleton video of an .osim model (it has no Skeleton)
+}
+
 }  // namespace
 
 CalibrateRequest ReadCalibrateRequest(const CalibrateArgs& args) {
@@ -202,11 +357,23 @@ CalibrateRequest ReadCalibrateRequest(const CalibrateArgs& args) {
   config.Keys(root, "",
               {"project_root", "model", "marker_set", "add_markers", "marker_map", "lab_up",
                "static", "motion", "coordinate_tasks", "geometry", "robust_loss", "ik",
-               "calibration_iterations", "upper_body_markers", "video"});
+               "calibration_iterations", "upper_body_markers", "video", "ik_setup"});
   CalibrateRequest r;
+  if (!root["model"]) throw Error(config.path() + ": missing key 'model'");
+  const fs::path model_path = in.Path(root["model"], "model");
+  std::string ext = model_path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext == ".osim") {
+    ReadModelIkRequest(in, model_path, &r);
+    return r;
+  }
+  if (root["ik_setup"])
+    throw Error(in.Where(root["ik_setup"], "ik_setup") +
+                ": an OpenSim IK setup needs an .osim model (its markers and coordinates)");
   for (const char* key : {"model", "marker_set", "motion"})
     if (!root[key]) throw Error(config.path() + ": missing key '" + std::string(key) + "'");
-  r.model = LoadModel(in.Path(root["model"], "model").string(), in.Where(root["model"], "model"));
+  r.model = LoadModel(model_path.string(), in.Where(root["model"], "model"));
   try {
     r.markers = ReadMarkerSet(in.Path(root["marker_set"], "marker_set"));
   } catch (const Error& e) {

@@ -12,8 +12,11 @@
 #include "common.h"
 #include "motid/calib/calibration.h"
 #include "motid/calib/inverse_kinematics.h"
+#include "motid/calib/model_ik.h"
 #include "motid/io/marker_set.h"
 #include "motid/model/model.h"
+#include "motid/model/osim.h"
+#include "motid/model/osim_ik_setup.h"
 
 namespace motid::app {
 
@@ -52,6 +55,14 @@ struct CalibrateRequest {
   int video_width = 960, video_height = 720;
   double video_fps = 30.0;
   bool video = true;
+
+  /// IK on the given model (an .osim model, docs/calibration.md "IK on an OpenSim model"): the
+  /// model with its markers and coordinates, OpenSim's IK tasks (from `ik_setup` and the config)
+  /// and the solver's options. Set only for an .osim model; the calibration keys are then
+  /// rejected and `model`, `markers` and `tasks` above stay empty.
+  std::optional<OsimModel> osim;
+  OsimIkSetup osim_ik;
+  ModelIkOptions model_ik;
 };
 
 /// Reads and checks the config named by `args` (motid::Error naming file, line and key path).

@@ -1,5 +1,6 @@
 #include "config.h"
 
+#include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -7,12 +8,14 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <iostream>
 #include <limits>
 #include <regex>
 #include <sstream>
 
 #include "common.h"
 #include "motid/model/builders.h"
+#include "motid/model/model_file.h"
 #include "motid/model/urdf.h"
 
 namespace motid::app {
@@ -64,7 +67,40 @@ std::string WithoutInertials(std::string xml) {
   return xml;
 }
 
-bool IsUrdf(std::string_view spec) { return spec.size() > 5 && spec.ends_with(".urdf"); }
+// A model file by its extension, case-insensitively (as motid::LoadModel reads it).
+bool HasExtension(std::string_view spec, std::string_view ext) {
+  if (spec.size() <= ext.size()) return false;
+  const std::string_view tail = spec.substr(spec.size() - ext.size());
+  for (std::size_t i = 0; i < ext.size(); ++i)
+    if (std::tolower(static_cast<unsigned char>(tail[i])) != ext[i]) return false;
+  return true;
+}
+
+bool IsUrdf(std::string_view spec) { return HasExtension(spec, ".urdf"); }
+bool IsOsim(std::string_view spec) { return HasExtension(spec, ".osim"); }
+
+// The same tree with every body massless.
+Model WithoutMasses(const Model& model) {
+  ModelBuilder builder(model.name());
+  builder.SetGravity(model.gravity());
+  for (int i = 0; i < model.num_links(); ++i) {
+    const Link& l = model.link(i);
+    builder.AddLink(l.name, l.parent, l.joint, l.placement, SpatialInertia(), l.joint_name);
+    builder.SetLimits(i, l.limits);
+    builder.SetCoordinateNames(i, l.coordinate_names);
+  }
+  return builder.Finalize();
+}
+
+// An OpenSim model: its coordinates keep OpenSim's names (Link::coordinate_names) and units.
+// URDF options that make no sense for it are applied to the bodies it has: without inertials
+// every body is massless. The elements the reader skipped are listed once on stderr.
+Model LoadOsimModel(const std::string& spec, const ModelLoadOptions& options) {
+  LoadedModel loaded = motid::LoadModel(spec);
+  for (const std::string& line : loaded.ignored) std::cerr << "motid: " << line << "\n";
+  if (options.read_inertials) return std::move(loaded.model);
+  return WithoutMasses(loaded.model);
+}
 
 }  // namespace
 
@@ -102,6 +138,13 @@ Model MakeBuiltinModel(std::string_view spec, std::string_view what) {
 }
 
 Model LoadModel(const std::string& spec, const std::string& what, const ModelLoadOptions& options) {
+  if (IsOsim(spec)) {
+    try {
+      return LoadOsimModel(spec, options);
+    } catch (const Error& e) {
+      throw Error(what + ": " + e.what());
+    }
+  }
   if (!IsUrdf(spec)) return MakeBuiltinModel(spec, what);
   try {
     UrdfOptions urdf;
@@ -314,7 +357,7 @@ fs::path Config::OutputPath(const YAML::Node& node, const std::string& key) cons
 Model Config::LoadModelAt(const YAML::Node& node, const std::string& key,
                           const ModelLoadOptions& options) const {
   const std::string spec = String(node, key);
-  if (!IsUrdf(spec)) return MakeBuiltinModel(spec, Where(node, key));
+  if (!IsUrdf(spec) && !IsOsim(spec)) return MakeBuiltinModel(spec, Where(node, key));
   return LoadModel(Path(node, key).string(), Where(node, key), options);
 }
 

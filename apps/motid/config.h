@@ -23,7 +23,7 @@ namespace motid::app {
 /// The accepted built-in model names, for help texts and error messages.
 inline constexpr std::string_view kModelSpecHelp = "spherical5, humanoid, serialN or random:N:SEED";
 
-/// How a model file is read (LoadModel).
+/// How a model file is read (LoadModel); the inertia and geometry options are URDF's.
 struct ModelLoadOptions {
   bool read_inertials = true;  ///< false: URDF <inertial> elements are ignored (massless links)
   bool zero_inertia_as_point_mass = false;  ///< a URDF inertia of all zeros becomes 1e-9 kg m^2
@@ -34,7 +34,9 @@ struct ModelLoadOptions {
 /// "random:N:SEED" (a random tree of N links from MakeRandomTree).
 Model MakeBuiltinModel(std::string_view spec, std::string_view what);
 
-/// Every model the command reads goes through here: a URDF file (a path ending in .urdf) or a
+/// Every model the command reads goes through here: a URDF file (a path ending in .urdf), an
+/// OpenSim model (.osim, read by motid::LoadModel: coupled joints, OpenSim's coordinate names and
+/// units; read_inertials = false makes its bodies massless, the other options are URDF's) or a
 /// built-in model (MakeBuiltinModel). Errors are prefixed with `what` (the option or key).
 Model LoadModel(const std::string& spec, const std::string& what,
                 const ModelLoadOptions& options = {});

@@ -16,6 +16,7 @@
 #include "motid/cmtm/inverse_dynamics.h"
 #include "motid/cmtm/kinematics.h"
 #include "motid/core/json_writer.h"
+#include "motid/model/coordinate_names.h"
 #include "motid/spatial/so3.h"
 #include "version.h"
 
@@ -133,6 +134,10 @@ void WriteJson(const EvalRequest& request, const EvalResult& result, std::ostrea
   json.Member("num_links", model.num_links());
   json.Member("nv", model.nv());
   json.Member("gravity", model.gravity());
+  json.Key("coordinates");  // the names of q's entries (OpenSim's for an .osim model)
+  json.BeginArray();
+  for (const std::string& name : CoordinateNames(model)) json.String(name);
+  json.EndArray();
   json.EndObject();
   json.Key("state");
   json.BeginObject();
@@ -296,7 +301,7 @@ SubcommandAction AddEvalCommand(CLI::App* command) {
   args->model_option =
       command
           ->add_option("--model", args->model,
-                       "a URDF file or a built-in model: " + std::string(kModelSpecHelp))
+                       "a URDF or .osim file or a built-in model: " + std::string(kModelSpecHelp))
           ->type_name("NAME");
   const std::string list_help = " (nv comma-separated numbers; default zeros)";
   args->q_option =

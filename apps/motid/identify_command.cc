@@ -22,6 +22,7 @@
 #include "motid/ident/signal.h"
 #include "motid/io/csv.h"
 #include "motid/model/coordinate_names.h"
+#include "motid/model/osim.h"
 #include "motid/model/urdf.h"
 #include "motid/viz/plot.h"
 #include "parameters_config.h"
@@ -208,10 +209,20 @@ int RunIdentify(const IdentifyRequest& request, std::ostream& out) {
     for (int c = 0; c < p; ++c)
       s << base.standard_names[c] << "," << Csv(consistent.phi[c]) << "," << Csv(prior[c]) << "\n";
     WriteFileAtomically(dir / "standard_parameters.csv", s.str());
+    // A model with coupled joints (OpenSim's) is written as .osim, which holds them.
+    const bool coupled = std::any_of(model.links().begin(), model.links().end(), [](const Link& l) {
+      return std::holds_alternative<CoupledJoint>(l.joint);
+    });
+    const std::string identified = coupled ? "identified.osim" : "identified.urdf";
     try {
-      WriteUrdf(ModelWithParameters(model, consistent.phi), (dir / "identified.urdf").string());
+      OsimModel written;
+      written.model = ModelWithParameters(model, consistent.phi);
+      if (coupled)
+        WriteOsim(written, dir / identified);
+      else
+        WriteUrdf(written.model, (dir / identified).string());
     } catch (const Error& e) {
-      throw std::runtime_error(std::string("identified.urdf: ") + e.what());
+      throw std::runtime_error(identified + ": " + e.what());
     }
     WriteFileAtomically(dir / "report.json", json_text.str());
     try {

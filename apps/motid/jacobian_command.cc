@@ -85,8 +85,8 @@ Request Resolve(const JacobianArgs& args) {
   std::string what;
   const auto model = text(args.model_option, args.model, "model", &what);
   if (!model)
-    throw Error("--model: no model given (a URDF path or one of " + std::string(kModelSpecHelp) +
-                ")");
+    throw Error("--model: no model given (a URDF or .osim path or one of " +
+                std::string(kModelSpecHelp) + ")");
   r.model_spec = *model;
   r.model = LoadModel(*model, what);
   const int nv = r.model.nv();
@@ -270,7 +270,7 @@ SubcommandAction AddJacobianCommand(CLI::App* command) {
   args->model_option =
       command
           ->add_option("--model", args->model,
-                       "a URDF file or a built-in model: " + std::string(kModelSpecHelp))
+                       "a URDF or .osim file or a built-in model: " + std::string(kModelSpecHelp))
           ->type_name("MODEL");
   const std::string list_help = " (nv comma-separated numbers; default zeros)";
   args->q_option =

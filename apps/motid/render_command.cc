@@ -379,8 +379,8 @@ Request Resolve(const RenderArgs& args) {
     throw Error(what + ": columns select what --plot draws; there is no --plot");
   const std::optional<std::string> model = settings.Text("model", &what);
   if (!model)
-    throw Error("--model: no model given (a URDF path or one of " + std::string(kModelSpecHelp) +
-                ")");
+    throw Error("--model: no model given (a URDF or .osim path or one of " +
+                std::string(kModelSpecHelp) + ")");
   if (model->size() > 5 && model->ends_with(".urdf")) RequireFile(*model, what);
   r.model_spec = *model;
   r.model = LoadModel(*model, what);
@@ -634,7 +634,8 @@ SubcommandAction AddRenderCommand(CLI::App* command) {
   auto args = std::make_shared<RenderArgs>();
   AddCommonOptions(command, &args->common);
   const std::map<std::string, std::pair<std::string, std::string>> help = {
-      {"model", {"MODEL", "a URDF file or a built-in model: " + std::string(kModelSpecHelp)}},
+      {"model",
+       {"MODEL", "a URDF or .osim file or a built-in model: " + std::string(kModelSpecHelp)}},
       {"markers", {"FILE.yaml", "marker set of the model, drawn as dots"}},
       {"q", {"LIST", "joint coordinates, nv comma-separated numbers (default zeros)"}},
       {"trajectory",
