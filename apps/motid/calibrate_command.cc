@@ -24,6 +24,7 @@
 #include "motid/calib/calibrate_summary.h"
 #include "motid/calib/calibration.h"
 #include "motid/calib/inverse_kinematics.h"
+#include "motid/calib/model_ik.h"
 #include "motid/calib/skeleton.h"
 #include "motid/cmtm/data.h"
 #include "motid/cmtm/kinematics.h"
@@ -39,6 +40,7 @@
 #include "motid/io/trajectory_file.h"
 #include "motid/io/trc.h"
 #include "motid/model/coordinate_names.h"
+#include "motid/model/osim.h"
 #include "motid/model/urdf.h"
 #include "motid/viz/camera.h"
 #include "motid/viz/image.h"
@@ -129,6 +131,130 @@ void WriteVideo(const CalibrateRequest& r, const Model& model, const Skeleton& s
   Progress(kName, "wrote " + writer.Describe());
 }
 
+// markers.csv (every error) and marker_summary.csv (per marker) of the weighted markers.
+void WriteMarkerTables(const fs::path& out, const VectorX& time, const MatrixX& errors,
+                       const MarkerResiduals& res, const std::vector<std::string>& names,
+                       const VectorX& weights) {
+  std::ostringstream s, t;
+  s << "time,marker,error_m\n";
+  t << "marker,rms_m,max_m,frames\n";
+  for (int f = 0; f < errors.rows(); ++f)
+    for (int m = 0; m < errors.cols(); ++m)
+      if (weights[m] > 0.0)
+        s << FormatShortest(time[f]) << "," << names[m] << "," << Cell(errors(f, m)) << "\n";
+  for (int m = 0; m < errors.cols(); ++m)
+    if (weights[m] > 0.0)
+      t << names[m] << "," << Cell(res.marker_rms[m]) << "," << Cell(res.marker_max[m]) << ","
+        << res.marker_frames[m] << "\n";
+  WriteFileAtomically(out / "markers.csv", s.str());
+  WriteFileAtomically(out / "marker_summary.csv", t.str());
+}
+
+// IK on an .osim model as it is (no calibration), with OpenSim's IK semantics (model_ik.h):
+// the angles as OpenSim writes them (angles.mot in degrees), the model again as model.osim.
+int RunModelIk(const CalibrateArgs& args, const CalibrateRequest& r) {
+  const OsimModel& osim = *r.osim;
+  for (const std::string& line : osim.ignored) Progress(kName, line);
+  if (!IsMarkerFile(r.motion.file))
+    throw Error(r.motion.where + ": " + r.motion.file.string() + ": expected a .trc or .c3d file");
+  MarkerTrajectories markers = ReadMarkerFile(r.motion.file);
+  for (std::string& label : markers.labels)
+    if (const auto it = r.marker_map.find(label); it != r.marker_map.end()) label = it->second;
+  double t0 = -kInf, t1 = kInf;
+  if (r.motion.time) t0 = (*r.motion.time)[0], t1 = (*r.motion.time)[1];
+  if (r.max_frames > 0) {
+    int seen = 0;
+    for (int f = 0; f < markers.num_frames(); ++f)
+      if (markers.time[f] >= t0 - 1e-9 && markers.time[f] <= t1 + 1e-9 && ++seen == r.max_frames)
+        t1 = std::min(t1, markers.time[f]);
+  }
+  const ModelIkProblem problem = MakeModelIkProblem(osim, r.osim_ik);
+  int found = 0;
+  for (const std::string& name : problem.marker_names) found += markers.Find(name) >= 0;
+  if (found == 0)
+    throw Error(r.motion.where + ": " + r.motion.file.string() +
+                ": no label matches a weighted marker of the model (see marker_map)");
+  Progress(kName, std::to_string(found) + " of " + std::to_string(problem.marker_names.size()) +
+                      " weighted markers in " + r.motion.file.filename().string() + ", " +
+                      std::to_string(problem.tasks.size()) + " coordinate task(s)");
+  ModelIkResult ik;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    ik = SolveModelIk(problem, markers, t0, t1, r.model_ik);
+  } catch (const Error& e) {
+    throw Error(r.motion.where + ": " + r.motion.file.string() + ": " + e.what());
+  }
+  const double ik_time =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const int F = static_cast<int>(ik.time.size()), M = static_cast<int>(problem.marker_names.size());
+  const double fps = F / std::max(ik_time, 1e-9);
+  std::vector<bool> lower(M);
+  for (int m = 0; m < M; ++m) lower[m] = r.upper_body.count(problem.marker_names[m]) == 0;
+  IkResult as_ik;  // the residual statistics of a skeleton IK, for this model's markers
+  as_ik.marker_error = ik.marker_error;
+  as_ik.underdetermined_bodies.resize(F);
+  const MarkerResiduals res = ComputeMarkerResiduals(as_ik, lower);
+  const std::vector<double>&rms = res.rms, &max = res.max;
+  std::ostringstream report;
+  report << std::setprecision(4) << "IK on " << r.osim->model.name() << ": motion frames " << F
+         << ", mean frame RMS " << 100.0 * MeanOfFinite(rms) << " cm, max frame RMS "
+         << 100.0 * *std::max_element(rms.begin(), rms.end()) << " cm, mean frame max "
+         << 100.0 * MeanOfFinite(max) << " cm\n"
+         << "IK " << ik_time << " s (" << fps << " frames/s, 1 thread)\n";
+  std::cout << report.str();
+  if (args.common.out_dir.empty()) return kExitSuccess;
+  const fs::path out = args.common.out_dir;
+  WriteOpenSimTable(out / "angles.mot", IkCoordinatesTable(osim, ik));
+  WriteOsim(osim, out / "model.osim");
+  {
+    std::ostringstream s;
+    s << "time,rms_m,max_m,lower_body_rms_m,lower_body_max_m,iterations\n";
+    for (int f = 0; f < F; ++f)
+      s << FormatShortest(ik.time[f]) << "," << Cell(rms[f]) << "," << Cell(max[f]) << ","
+        << Cell(res.lower_rms[f]) << "," << Cell(res.lower_max[f]) << "," << ik.iterations[f]
+        << "\n";
+    WriteFileAtomically(out / "frames.csv", s.str());
+  }
+  WriteMarkerTables(out, ik.time, ik.marker_error, res, problem.marker_names,
+                    problem.marker_weight);
+  {
+    std::ostringstream s;
+    JsonWriter json(&s);
+    json.BeginObject();
+    json.Member("mode", "ik");
+    json.Member("frames", F);
+    json.Member("mean_frame_rms_m", MeanOfFinite(rms));
+    json.Member("mean_frame_max_m", MeanOfFinite(max));
+    json.Member("max_frame_rms_m", *std::max_element(rms.begin(), rms.end()));
+    json.Member("mean_lower_body_rms_m", MeanOfFinite(res.lower_rms));
+    json.Member("mean_lower_body_max_m", MeanOfFinite(res.lower_max));
+    json.Member("ik_wall_time_s", ik_time);
+    json.Member("ik_frames_per_second", fps);
+    json.Member("ik_threads", 1);
+    json.Member("ik_mean_iterations", ik.iterations.cast<double>().mean());
+    json.Member("time_s", ik.time);
+    json.Member("frame_rms_m", ik.marker_rms);
+    json.Member("frame_max_m", ik.marker_max);
+    json.Key("markers");
+    json.BeginObject();
+    for (int m = 0; m < M; ++m) {
+      if (!(problem.marker_weight[m] > 0.0)) continue;
+      json.Key(problem.marker_names[m]);
+      json.BeginObject();
+      json.Member("rms_m", res.marker_rms[m]);
+      json.Member("max_m", res.marker_max[m]);
+      json.Member("frames", res.marker_frames[m]);
+      json.EndObject();
+    }
+    json.EndObject();
+    json.EndObject();
+    s << "\n";
+    WriteFileAtomically(out / "summary.json", s.str());
+  }
+  Progress(kName, "wrote " + out.string());
+  return kExitSuccess;
+}
+
 }  // namespace
 
 CalibrateOutcome RunCalibration(const CalibrateRequest& r, int max_frames,
@@ -184,10 +310,10 @@ namespace {
 int Run(const CalibrateArgs& args) {
   CalibrateRequest r = ReadCalibrateRequest(args);
   if (!args.common.out_dir.empty()) PrepareOutputDirectory(args.common.out_dir, "--out");
+  if (r.osim) return RunModelIk(args, r);
   ProgressReporter reporter(&std::cerr, StderrProgressOptions(std::string("motid ").append(kName)));
   const CalibrateOutcome o = RunCalibration(
-      r, r.max_frames, [&reporter](const std::string& line) { reporter.Message(line); },
-      &reporter);
+      r, r.max_frames, [&reporter](const std::string& line) { reporter.Message(line); }, &reporter);
   reporter.Finish();
   const Skeleton& skeleton = o.skeleton;
   const MarkerTrial& motion = o.motion;
