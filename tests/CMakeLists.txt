@@ -1,8 +1,14 @@
+# The one test-support library of every test program (namespace motid::testing): random states
+# and models, finite differences, allocation counting, error expectations, scratch folders, the
+# shared-data lookup. (The simulated mocap of the app tests is that of tools/synthesize_mocap,
+# the library motid_simulated_mocap.)
+find_package(GTest REQUIRED)
 add_library(motid_test_support STATIC support/random_state.cc support/finite_difference.cc
-  support/malloc_counter.cc)
+  support/malloc_counter.cc support/scratch_dir.cc support/shared_data.cc)
 add_library(motid::test_support ALIAS motid_test_support)
 target_include_directories(motid_test_support PUBLIC support)
-target_link_libraries(motid_test_support PUBLIC motid::model PRIVATE motid_build_options)
+target_link_libraries(motid_test_support PUBLIC motid::model GTest::gtest
+                      PRIVATE motid_build_options)
 
 find_package(orocos_kdl REQUIRED)
 add_library(motid_kdl_support STATIC support/kdl_chain.cc)
@@ -25,7 +31,7 @@ if(TARGET motid)
     SOURCES apps/app_runner.cc apps/command_and_eval_test.cc apps/jacobian_test.cc
             apps/convert_test.cc apps/render_test.cc apps/optimize_test.cc apps/identify_test.cc
             apps/calibrate_test.cc apps/excite_test.cc apps/dynamics_test.cc
-    DEPS motid::cmtm motid::io motid_simulated_mocap yaml-cpp LABELS app)
+    DEPS motid::cmtm motid::io motid::test_support motid_simulated_mocap yaml-cpp LABELS app)
   target_compile_definitions(app_test PRIVATE MOTID_APP_PATH="$<TARGET_FILE:motid>"
                                               MOTID_PROJECT_VERSION="${PROJECT_VERSION}")
   add_dependencies(app_test motid)

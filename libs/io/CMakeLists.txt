@@ -12,9 +12,9 @@ if(MOTID_BUILD_TESTS)
   motid_add_test(io_test
     SOURCES tests/c3d_layout_test.cc tests/c3d_reference_test.cc tests/c3d_test.cc
             tests/csv_test.cc tests/force_plates_test.cc tests/marker_set_test.cc
-            tests/number_format_test.cc tests/opensim_table_test.cc tests/test_data.cc
+            tests/number_format_test.cc tests/opensim_table_test.cc
             tests/trajectory_file_test.cc tests/trc_test.cc tests/units_test.cc
-    DEPS motid::io)
+    DEPS motid::io motid::test_support)
   # Tests of the number encodings use the private header src/c3d_binary.h.
   target_include_directories(io_test PRIVATE src)
 endif()

@@ -38,7 +38,7 @@ if(MOTID_BUILD_TESTS)
   # The bundled skeleton against an OpenSim forward kinematics of the .osim (read with TinyXML).
   motid_add_test(gait2354_model_test
     SOURCES tests/gait2354_model_test.cc
-    DEPS motid::model motid::cmtm motid::io ${MOTID_TINYXML_LIBRARY})
+    DEPS motid::model motid::cmtm motid::io motid::test_support ${MOTID_TINYXML_LIBRARY})
   target_include_directories(gait2354_model_test SYSTEM PRIVATE ${MOTID_TINYXML_INCLUDE_DIR})
   target_compile_definitions(gait2354_model_test PRIVATE MOTID_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../data")
 endif()

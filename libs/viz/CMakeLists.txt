@@ -13,6 +13,6 @@ if(MOTID_BUILD_TESTS)
   motid_add_test(viz_test
     SOURCES tests/camera_test.cc tests/image_test.cc tests/plot_test.cc
             tests/render_test.cc tests/ticks_test.cc tests/video_test.cc tests/test_util.cc
-    DEPS motid::viz motid::cmtm opencv_core opencv_imgcodecs opencv_videoio)
+    DEPS motid::viz motid::cmtm motid::test_support opencv_core opencv_imgcodecs opencv_videoio)
   target_include_directories(viz_test PRIVATE src)
 endif()

@@ -1,5 +1,7 @@
 #include "app_runner.h"
 
+#include "motid/testing/shared_data.h"
+
 #include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -59,13 +61,7 @@ std::string SourceDir() {
   return root ? root : ".";
 }
 
-std::optional<fs::path> SharedDataFile(const std::string& relative) {
-  const char* shared = std::getenv("MOTID_SHARED");
-  const fs::path path =
-      (shared && *shared ? fs::path(shared) : fs::path(SourceDir()) / ".." / "shared") / relative;
-  if (!fs::exists(path)) return std::nullopt;
-  return path;
-}
+std::optional<fs::path> SharedDataFile(const std::string& relative) { return SharedPath(relative); }
 
 void AppTest::SetUp() {
   std::string pattern = (fs::temp_directory_path() / "motid_app_test_XXXXXX").string();

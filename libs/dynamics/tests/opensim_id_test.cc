@@ -14,21 +14,13 @@
 #include "motid/dynamics/trial_dynamics.h"
 #include "motid/io/opensim_table.h"
 
+#include "motid/testing/shared_data.h"
+
 namespace motid {
 namespace {
 
 std::optional<std::filesystem::path> IdTestFile(const std::string& name) {
-  std::filesystem::path shared;
-  if (const char* s = std::getenv("MOTID_SHARED")) {
-    shared = s;
-  } else if (const char* src = std::getenv("MOTID_SOURCE_DIR")) {
-    shared = std::filesystem::path(src) / ".." / "shared";
-  } else {
-    return std::nullopt;
-  }
-  const std::filesystem::path p = shared / "data/mocap/opensim-core-id-tests" / name;
-  if (!std::filesystem::exists(p)) return std::nullopt;
-  return p;
+  return testing::SharedPath("data/mocap/opensim-core-id-tests/" + name);
 }
 
 // Runs a setup and returns the worst absolute difference to the standard over shared times.

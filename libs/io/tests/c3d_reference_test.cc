@@ -12,7 +12,9 @@
 #include "motid/io/c3d.h"
 #include "motid/io/opensim_table.h"
 #include "motid/io/trc.h"
-#include "test_data.h"
+#include "motid/testing/expect_error.h"
+#include "motid/testing/scratch_dir.h"
+#include "motid/testing/shared_data.h"
 #include "text_util.h"
 
 namespace motid {

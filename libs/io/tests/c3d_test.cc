@@ -9,7 +9,9 @@
 
 #include "c3d_binary.h"
 #include "motid/core/error.h"
-#include "test_data.h"
+#include "motid/testing/expect_error.h"
+#include "motid/testing/scratch_dir.h"
+#include "motid/testing/shared_data.h"
 
 namespace motid {
 namespace {

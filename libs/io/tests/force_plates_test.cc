@@ -10,7 +10,9 @@
 #include <Eigen/SVD>
 
 #include "motid/io/opensim_table.h"
-#include "test_data.h"
+#include "motid/testing/expect_error.h"
+#include "motid/testing/scratch_dir.h"
+#include "motid/testing/shared_data.h"
 
 namespace motid {
 namespace {

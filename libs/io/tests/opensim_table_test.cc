@@ -7,7 +7,9 @@
 #include <sstream>
 
 #include "motid/core/error.h"
-#include "test_data.h"
+#include "motid/testing/expect_error.h"
+#include "motid/testing/scratch_dir.h"
+#include "motid/testing/shared_data.h"
 
 namespace motid {
 namespace {

@@ -26,6 +26,8 @@
 #include "motid/model/urdf.h"
 #include "motid/spatial/so3.h"
 
+#include "motid/testing/shared_data.h"
+
 namespace motid {
 namespace {
 
@@ -36,28 +38,6 @@ constexpr char kSubject01[] = "data/mocap/opensim-gait2354-subject01";
 
 const std::string kUrdf = std::string(MOTID_DATA_DIR) + "/models/gait2354.urdf";
 const std::string kMarkers = std::string(MOTID_DATA_DIR) + "/models/gait2354_markers.yaml";
-
-std::optional<fs::path> SharedFile(const std::string& relative) {
-  std::error_code ec;
-  fs::path dir;
-  if (const char* shared = std::getenv("MOTID_SHARED"); shared && *shared) {
-    dir = shared;
-  } else if (const char* source = std::getenv("MOTID_SOURCE_DIR"); source && *source) {
-    dir = fs::path(source) / ".." / "shared";
-  } else {
-    return std::nullopt;
-  }
-  const fs::path p = dir / relative;
-  if (!fs::is_regular_file(p, ec)) return std::nullopt;
-  return p;
-}
-
-#define SHARED_FILE_OR_SKIP(var, relative)                                                 \
-  const std::optional<fs::path> var##_opt = SharedFile(relative);                          \
-  if (!var##_opt)                                                                          \
-    GTEST_SKIP() << "shared data file '" << (relative)                                     \
-                 << "' not found (set MOTID_SHARED or place shared/ next to the project)"; \
-  const fs::path var = *var##_opt
 
 // ---- an independent OpenSim forward kinematics ----
 
@@ -452,8 +432,9 @@ TEST(Gait2354Model, WritesBackToUrdfWithTheSameKinematics) {
 // model at the marker placer's static pose. Tolerance 2 um: both files store rounded numbers
 // (marker locations with 6 significant digits, the .mot with 8 decimals).
 TEST(Gait2354Model, ReferenceKinematicsReproducesOpenSimStaticPose) {
-  SHARED_FILE_OR_SKIP(osim, std::string(kSubject01) + "/reference/subject01_simbody.osim");
-  SHARED_FILE_OR_SKIP(mot, std::string(kSubject01) + "/reference/subject01_static_output.mot");
+  MOTID_SHARED_FILE_OR_SKIP(osim, std::string(kSubject01) + "/reference/subject01_simbody.osim");
+  MOTID_SHARED_FILE_OR_SKIP(mot,
+                            std::string(kSubject01) + "/reference/subject01_static_output.mot");
   const OsimModel model = ReadOsim(osim);
   ASSERT_EQ(model.markers.size(), 39u);
   std::ifstream in(mot);
@@ -479,8 +460,8 @@ TEST(Gait2354Model, ReferenceKinematicsReproducesOpenSimStaticPose) {
 // In the default pose (all coordinates 0) the knee hinge sits exactly where the OpenSim knee puts
 // the tibia at 0 deg, so every marker agrees with the generic model up to rounding (1e-9 m).
 TEST(Gait2354Model, DefaultPoseMarkersMatchTheGenericModel) {
-  SHARED_FILE_OR_SKIP(osim, std::string(kSubject01) + "/gait2354_simbody.osim");
-  SHARED_FILE_OR_SKIP(xml, std::string(kSubject01) + "/gait2354_Scale_MarkerSet.xml");
+  MOTID_SHARED_FILE_OR_SKIP(osim, std::string(kSubject01) + "/gait2354_simbody.osim");
+  MOTID_SHARED_FILE_OR_SKIP(xml, std::string(kSubject01) + "/gait2354_Scale_MarkerSet.xml");
   const OsimModel reference = ReadOsim(osim, xml);
   const Model model = ReadUrdf(kUrdf);
   const MarkerSet markers = ReadMarkerSet(kMarkers);
@@ -502,8 +483,8 @@ TEST(Gait2354Model, DefaultPoseMarkersMatchTheGenericModel) {
 // exactly the knee translation the fixed hinge leaves out, |t(theta) - t(0)|, which the splines
 // bound by 15.2 mm over -70 to +5 deg.
 TEST(Gait2354Model, RandomPosesMatchOpenSimUpToTheKneeHinge) {
-  SHARED_FILE_OR_SKIP(osim, std::string(kSubject01) + "/gait2354_simbody.osim");
-  SHARED_FILE_OR_SKIP(xml, std::string(kSubject01) + "/gait2354_Scale_MarkerSet.xml");
+  MOTID_SHARED_FILE_OR_SKIP(osim, std::string(kSubject01) + "/gait2354_simbody.osim");
+  MOTID_SHARED_FILE_OR_SKIP(xml, std::string(kSubject01) + "/gait2354_Scale_MarkerSet.xml");
   const OsimModel reference = ReadOsim(osim, xml);
   const Model model = ReadUrdf(kUrdf);
   const MarkerSet markers = ReadMarkerSet(kMarkers);

@@ -32,17 +32,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::optional<fs::path> SharedFile(const std::string& relative) {
-  return testing::SharedPath(relative);
-}
-
-#define SHARED_FILE_OR_SKIP(var, relative)                                                 \
-  const std::optional<fs::path> var##_opt = SharedFile(relative);                          \
-  if (!var##_opt)                                                                          \
-    GTEST_SKIP() << "shared data file '" << (relative)                                     \
-                 << "' not found (set MOTID_SHARED or place shared/ next to the project)"; \
-  const fs::path var = *var##_opt
-
 constexpr char kSubject01[] = "data/mocap/opensim-gait2354-subject01/";
 
 // The first row of a .mot/.sto table: column name -> value.
@@ -54,8 +43,8 @@ std::map<std::string, double> ReadOneRow(const fs::path& path) {
 }
 
 TEST(Osim, MarkersMatchOpenSimStaticPose) {
-  SHARED_FILE_OR_SKIP(osim, std::string(kSubject01) + "reference/subject01_simbody.osim");
-  SHARED_FILE_OR_SKIP(mot, std::string(kSubject01) + "reference/subject01_static_output.mot");
+  MOTID_SHARED_FILE_OR_SKIP(osim, std::string(kSubject01) + "reference/subject01_simbody.osim");
+  MOTID_SHARED_FILE_OR_SKIP(mot, std::string(kSubject01) + "reference/subject01_static_output.mot");
   const OsimModel m = ReadOsim(osim);
   EXPECT_EQ(m.version, 40000);
   EXPECT_EQ(m.model.nv(), 23);
@@ -97,7 +86,7 @@ TEST(Osim, ReadsTheSharedModelsOfEveryVersion) {
       {"data/mocap/opensim-core-id-tests/arm26.osim", 10901, 2, "r_elbow_flex"}};
   int found = 0;
   for (const Case& c : cases) {
-    const std::optional<fs::path> p = SharedFile(c.file);
+    const std::optional<fs::path> p = testing::SharedFile(c.file);
     if (!p) continue;
     ++found;
     const OsimModel m = ReadOsim(*p);
@@ -375,9 +364,10 @@ TEST(Osim, WriterRoundTripKeepsKinematicsAndDynamics) {
     models.emplace_back(type, ParseOsim(Document(joint.str()), "t.osim"));
   }
   if (const std::optional<fs::path> p =
-          SharedFile(std::string(kSubject01) + "reference/subject01_simbody.osim"))
+          testing::SharedFile(std::string(kSubject01) + "reference/subject01_simbody.osim"))
     models.emplace_back("subject01", ReadOsim(*p));
-  if (const std::optional<fs::path> p = SharedFile("data/mocap/opensim-core-id-tests/arm26.osim"))
+  if (const std::optional<fs::path> p =
+          testing::SharedFile("data/mocap/opensim-core-id-tests/arm26.osim"))
     models.emplace_back("arm26", ReadOsim(*p));
   for (const auto& [name, m] : models) {
     const std::string text = OsimString(m);

@@ -13,6 +13,8 @@
 #include "motid/model/urdf.h"
 #include "urdf_test_util.h"
 
+#include "motid/testing/shared_data.h"
+
 namespace motid {
 namespace {
 
@@ -181,14 +183,7 @@ TEST(UrdfOptions, ZeroInertiaIsRejectedOrReadAsAPointMass) {
 }
 
 TEST(UrdfOptions, Tx40LoadsWithAndWithoutItsMeshes) {
-  fs::path tx40;
-  if (const char* shared = std::getenv("MOTID_SHARED"); shared && *shared)
-    tx40 = fs::path(shared);
-  else
-    tx40 = testing::DataDir() / ".." / ".." / "shared";
-  tx40 /= "data/ident/staubli_tx40_figaroh/tx40_mdh_modified.urdf";
-  if (!fs::is_regular_file(tx40))
-    GTEST_SKIP() << "shared data file " << tx40 << " not found (set MOTID_SHARED)";
+  MOTID_SHARED_FILE_OR_SKIP(tx40, "data/ident/staubli_tx40_figaroh/tx40_mdh_modified.urdf");
   UrdfOptions options;
   options.use_ros_package_path = false;
   // As published: package:// meshes that are not shipped and a zero-inertia last link.

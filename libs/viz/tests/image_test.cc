@@ -13,16 +13,16 @@ TEST(Image, PngRoundTripIsExact) {
   Image image(7, 5, {10, 20, 30});
   image.set_pixel(6, 4, {255, 0, 128});
   image.set_pixel(0, 0, {1, 2, 3});
-  const auto path = viz_testing::ScratchFolder() / "small.png";
+  const auto path = testing::ScratchFolder() / "small.png";
   WritePng(path.string(), image);
-  const Image back = viz_testing::ReadBack(path);
+  const Image back = testing::ReadBack(path);
   EXPECT_EQ(back.width, 7);
   EXPECT_EQ(back.height, 5);
   EXPECT_EQ(back.rgb, image.rgb);
 }
 
 TEST(Image, WritePngRejectsEmptyAndMalformedImages) {
-  const std::string path = (viz_testing::ScratchFolder() / "bad.png").string();
+  const std::string path = (testing::ScratchFolder() / "bad.png").string();
   EXPECT_THROW(WritePng(path, Image()), Error);
   Image broken(4, 4);
   broken.rgb.pop_back();

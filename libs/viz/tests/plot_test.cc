@@ -20,10 +20,10 @@ PlotOptions Labelled() {
   return o;
 }
 
-using viz_testing::CountPixels;
-using viz_testing::Near;
-using viz_testing::ReadBack;
-using viz_testing::ScratchFolder;
+using testing::CountPixels;
+using testing::Near;
+using testing::ReadBack;
+using testing::ScratchFolder;
 
 constexpr Color kBlue{20, 60, 220};
 constexpr Color kRed{220, 30, 30};

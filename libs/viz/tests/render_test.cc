@@ -11,8 +11,8 @@
 namespace motid {
 namespace {
 
-using viz_testing::CountPixels;
-using viz_testing::Near;
+using testing::CountPixels;
+using testing::Near;
 
 // Side view of the upright arm: it spans z in [0, 1] at x = y = 0.
 Camera SideCamera() {

@@ -10,7 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <system_error>
 
-namespace motid::viz_testing {
+namespace motid::testing {
 namespace {
 
 std::filesystem::path ProcessFolder() {
@@ -65,4 +65,4 @@ Image ReadBack(const std::filesystem::path& path) {
   return image;
 }
 
-}  // namespace motid::viz_testing
+}  // namespace motid::testing

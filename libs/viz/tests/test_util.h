@@ -7,7 +7,7 @@
 #include "motid/viz/color.h"
 #include "motid/viz/image.h"
 
-namespace motid::viz_testing {
+namespace motid::testing {
 
 /// A fresh, empty folder for the running test under the system's temporary folder; removed with
 /// its contents when the test program ends.
@@ -22,4 +22,4 @@ int CountPixels(const Image& image, int x0, int y0, int x1, int y1, Color expect
 /// The image at `path` read back with OpenCV, as RGB; empty if unreadable.
 Image ReadBack(const std::filesystem::path& path);
 
-}  // namespace motid::viz_testing
+}  // namespace motid::testing

@@ -13,7 +13,7 @@
 namespace motid {
 namespace {
 
-using viz_testing::ScratchFolder;
+using testing::ScratchFolder;
 
 constexpr int kWidth = 160, kHeight = 120, kFrames = 12;
 

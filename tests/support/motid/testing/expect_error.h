@@ -1,8 +1,10 @@
-// Expects a callable to throw motid::Error whose message contains a fragment.
+// Expectations on motid::Error: a callable throws it with a message holding given fragments.
 #pragma once
 
+#include <exception>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -10,13 +12,43 @@
 
 namespace motid::testing {
 
-inline void ExpectError(const std::function<void()>& f, const std::string& fragment) {
+/// Success if `f()` throws motid::Error whose message holds every one of `parts`; failure if it
+/// returns, throws anything else or the message lacks a part.
+template <typename F>
+::testing::AssertionResult ThrowsErrorWith(F&& f, const std::vector<std::string>& parts) {
   try {
     f();
-    ADD_FAILURE() << "expected motid::Error mentioning '" << fragment << "'";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    const std::string what = e.what();
+    for (const std::string& p : parts)
+      if (what.find(p) == std::string::npos)
+        return ::testing::AssertionFailure() << "message '" << what << "' lacks '" << p << "'";
+    return ::testing::AssertionSuccess() << what;
+  } catch (const std::exception& e) {
+    return ::testing::AssertionFailure() << "threw a non-motid exception: " << e.what();
+  } catch (...) {
+    return ::testing::AssertionFailure() << "threw a non-std exception";
   }
+  return ::testing::AssertionFailure() << "no exception";
+}
+
+/// Success if `f()` returns or throws motid::Error; failure on any other exception.
+template <typename F>
+::testing::AssertionResult ReturnsOrThrowsError(F&& f) {
+  try {
+    f();
+  } catch (const Error&) {
+  } catch (const std::exception& e) {
+    return ::testing::AssertionFailure() << "threw a non-motid exception: " << e.what();
+  } catch (...) {
+    return ::testing::AssertionFailure() << "threw a non-std exception";
+  }
+  return ::testing::AssertionSuccess();
+}
+
+/// Expects `f()` to throw motid::Error mentioning `fragment` (ThrowsErrorWith with one part).
+inline void ExpectError(const std::function<void()>& f, const std::string& fragment) {
+  EXPECT_TRUE(ThrowsErrorWith(f, {fragment}));
 }
 
 }  // namespace motid::testing

@@ -1,28 +1,31 @@
 // The shared datasets (../shared next to the project, or MOTID_SHARED) for tests that skip
-// with a message when they are absent.
+// with a message when they are absent: the one lookup of every test program.
 #pragma once
 
-#include <cstdlib>
 #include <filesystem>
 #include <optional>
 #include <string>
 
+#include <gtest/gtest.h>
+
 namespace motid::testing {
 
-/// `relative` inside the shared folder (MOTID_SHARED, else MOTID_SOURCE_DIR/../shared, which
-/// ctest sets), if it exists.
-inline std::optional<std::filesystem::path> SharedPath(const std::string& relative) {
-  std::filesystem::path dir;
-  if (const char* shared = std::getenv("MOTID_SHARED"); shared && *shared)
-    dir = shared;
-  else if (const char* source = std::getenv("MOTID_SOURCE_DIR"); source && *source)
-    dir = std::filesystem::path(source) / ".." / "shared";
-  else
-    return std::nullopt;
-  std::error_code ec;
-  const std::filesystem::path p = dir / relative;
-  if (!std::filesystem::exists(p, ec)) return std::nullopt;
-  return p;
-}
+/// The shared data folder: $MOTID_SHARED, else $MOTID_SOURCE_DIR/../shared (ctest sets
+/// MOTID_SOURCE_DIR); nullopt if it does not exist.
+std::optional<std::filesystem::path> SharedDir();
+
+/// SharedDir() / relative if that file or folder exists, else nullopt.
+std::optional<std::filesystem::path> SharedPath(const std::string& relative);
+
+/// SharedDir() / relative if that is a regular file, else nullopt.
+std::optional<std::filesystem::path> SharedFile(const std::string& relative);
 
 }  // namespace motid::testing
+
+/// Skips the test when the shared file is absent; otherwise binds `var` to its path.
+#define MOTID_SHARED_FILE_OR_SKIP(var, relative)                                                 \
+  const std::optional<std::filesystem::path> var##_opt = ::motid::testing::SharedFile(relative); \
+  if (!var##_opt)                                                                                \
+    GTEST_SKIP() << "shared data file '" << (relative)                                           \
+                 << "' not found (set MOTID_SHARED or place shared/ next to the project)";       \
+  const std::filesystem::path var = *var##_opt
