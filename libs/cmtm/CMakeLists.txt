@@ -1,5 +1,5 @@
 motid_add_library(cmtm
-  SOURCES src/data.cc src/external_wrenches.cc src/inverse_dynamics.cc src/jacobian_terms.cc src/jacobians.cc
+  SOURCES src/data.cc src/external_wrenches.cc src/inverse_dynamics.cc src/jacobian_table.cc src/jacobian_terms.cc src/state_report.cc src/jacobians.cc
           src/torque_columns.cc
           src/kinematics.cc src/classical_derivatives.cc
   PUBLIC_DEPS motid::model)
@@ -7,6 +7,7 @@ motid_add_library(cmtm
 if(MOTID_BUILD_TESTS)
   motid_add_test(cmtm_test
     SOURCES tests/kinematics_test.cc tests/inverse_dynamics_test.cc tests/data_model_test.cc tests/external_wrenches_test.cc
+            tests/reports_test.cc
     DEPS motid::cmtm motid::test_support)
 endif()
 if(MOTID_BUILD_TESTS)
