@@ -3,16 +3,17 @@
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 
 motid_add_library(viz
-  SOURCES src/annotations.cc src/camera.cc src/canvas.cc src/color.cc src/image.cc src/plot.cc
-          src/render.cc src/ticks.cc src/video.cc
-  PUBLIC_DEPS motid::cmtm
+  SOURCES src/annotations.cc src/camera.cc src/canvas.cc src/column_plots.cc src/color.cc src/image.cc src/motion_figures.cc src/plot.cc
+          src/render.cc src/scene.cc src/ticks.cc src/video.cc
+  PUBLIC_DEPS motid::cmtm motid::io
   PRIVATE_DEPS opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
 
 if(MOTID_BUILD_TESTS)
   # The tests read the pictures and videos back with OpenCV and test the tick rules of src/ticks.h.
   motid_add_test(viz_test
     SOURCES tests/camera_test.cc tests/image_test.cc tests/plot_test.cc
-            tests/render_test.cc tests/ticks_test.cc tests/video_test.cc tests/test_util.cc
+            tests/render_test.cc tests/scene_test.cc tests/ticks_test.cc tests/video_test.cc
+            tests/test_util.cc
     DEPS motid::viz motid::cmtm motid::test_support opencv_core opencv_imgcodecs opencv_videoio)
   target_include_directories(viz_test PRIVATE src)
 endif()
