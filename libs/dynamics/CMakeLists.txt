@@ -2,7 +2,7 @@ find_path(MOTID_TINYXML_INCLUDE_DIR tinyxml.h REQUIRED)
 find_library(MOTID_TINYXML_LIBRARY tinyxml REQUIRED)
 
 motid_add_library(dynamics
-  SOURCES src/external_loads.cc src/inverse_dynamics_setup.cc src/plate_loads.cc src/run_dynamics.cc src/trial_dynamics.cc
+  SOURCES src/external_loads.cc src/inverse_dynamics_setup.cc src/plate_loads.cc src/run_dynamics.cc src/dynamics_report.cc src/trial_dynamics.cc
           src/xml_util.cc
   PUBLIC_DEPS motid::cmtm motid::io motid::ident
   PRIVATE_DEPS ${MOTID_TINYXML_LIBRARY})
@@ -11,5 +11,6 @@ target_include_directories(motid_dynamics SYSTEM PRIVATE ${MOTID_TINYXML_INCLUDE
 if(MOTID_BUILD_TESTS)
   motid_add_test(dynamics_test
     SOURCES tests/trial_dynamics_test.cc tests/opensim_id_test.cc tests/plate_loads_test.cc
+            tests/dynamics_report_test.cc
     DEPS motid::dynamics motid::test_support)
 endif()
