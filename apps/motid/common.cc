@@ -1,6 +1,6 @@
 #include "common.h"
 
-#include <charconv>
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <stdexcept>
@@ -8,18 +8,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include "version.h"
+
 namespace motid::app {
-
-namespace {
-
-std::string_view Trim(std::string_view s) {
-  const auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
-  while (!s.empty() && blank(s.front())) s.remove_prefix(1);
-  while (!s.empty() && blank(s.back())) s.remove_suffix(1);
-  return s;
-}
-
-}  // namespace
 
 void AddCommonOptions(CLI::App* command, CommonOptions* options) {
   command
@@ -34,38 +25,6 @@ void Progress(std::string_view subcommand, std::string_view message) {
   std::cerr << "motid " << subcommand << ": " << message << '\n';
 }
 
-double ParseNumber(std::string_view text, std::string_view what) {
-  const std::string_view t = Trim(text);
-  std::string_view digits = t;
-  if (!digits.empty() && digits.front() == '+') digits.remove_prefix(1);
-  double value = 0.0;
-  const char* end = digits.data() + digits.size();
-  const auto [ptr, ec] = std::from_chars(digits.data(), end, value);
-  if (digits.empty() || ptr != end || (ec != std::errc() && ec != std::errc::result_out_of_range))
-    throw Error(std::string(what) + ": '" + std::string(t) + "' is not a number");
-  if (ec == std::errc::result_out_of_range)
-    throw Error(std::string(what) + ": '" + std::string(t) + "' is out of the range of a double");
-  if (!std::isfinite(value))
-    throw Error(std::string(what) + ": '" + std::string(t) + "' is not a finite number");
-  return value;
-}
-
-VectorX ParseNumberList(std::string_view text, std::string_view what) {
-  std::vector<double> values;
-  if (!Trim(text).empty()) {
-    std::size_t start = 0;
-    for (int item = 0;; ++item) {
-      const std::size_t comma = text.find(',', start);
-      const std::string_view part = text.substr(
-          start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
-      values.push_back(ParseNumber(part, std::string(what) + " item " + std::to_string(item + 1)));
-      if (comma == std::string_view::npos) break;
-      start = comma + 1;
-    }
-  }
-  return Eigen::Map<const VectorX>(values.data(), static_cast<Eigen::Index>(values.size()));
-}
-
 void CheckSize(const VectorX& values, int expected, std::string_view what,
                std::string_view reason) {
   if (values.size() == expected) return;
@@ -73,7 +32,122 @@ void CheckSize(const VectorX& values, int expected, std::string_view what,
               std::string(reason) + "), got " + std::to_string(values.size()));
 }
 
+// ---- settings that are options and config keys alike ----
+
+std::string OptionName(std::string_view key) {
+  std::string name = "--" + std::string(key);
+  std::replace(name.begin(), name.end(), '_', '-');
+  return name;
+}
+
+std::vector<std::pair<std::string, std::pair<std::string, std::string>>> StateKeys() {
+  const std::string list = " (nv comma-separated numbers; default zeros)";
+  return {{"q", {"LIST", "joint coordinates q" + list}},
+          {"qd", {"LIST", "joint velocities qd" + list}},
+          {"qdd", {"LIST", "joint accelerations qdd" + list}}};
+}
+
+void KeyOptions::Add(
+    CLI::App* command,
+    const std::vector<std::pair<std::string, std::pair<std::string, std::string>>>& keys) {
+  for (const auto& [key, help] : keys) {
+    this->keys.push_back(key);
+    options[key] =
+        command->add_option(OptionName(key), values[key], help.second)->type_name(help.first);
+  }
+}
+
+Settings::Settings(const std::string& config_path, const KeyOptions& options) : options_(options) {
+  if (config_path.empty()) return;
+  config_ = Config::Load(config_path);
+  std::vector<std::string_view> keys;
+  for (const std::string& key : options.keys) keys.push_back(key);
+  config_->Keys(config_->root(), "", keys);
+}
+
+std::optional<std::string> Settings::Text(const std::string& key, std::string* what) const {
+  if (*options_.options.at(key)) {
+    *what = OptionName(key);
+    return options_.values.at(key);
+  }
+  if (config_ && config_->Has(key)) {
+    *what = config_->Where(config_->root()[key], key);
+    return config_->GetString(key);
+  }
+  return std::nullopt;
+}
+
+std::optional<double> Settings::Number(const std::string& key, std::string* what) const {
+  const std::optional<std::string> text = Text(key, what);
+  if (!text) return std::nullopt;
+  return ParseNumber(*text, *what);
+}
+
+std::optional<VectorX> Settings::List(const std::string& key, std::string* what) const {
+  if (*options_.options.at(key)) {
+    *what = OptionName(key);
+    return ParseNumberList(options_.values.at(key), *what);
+  }
+  if (config_ && config_->Has(key)) {
+    *what = config_->Where(config_->root()[key], key);
+    return config_->GetNumberList(key);
+  }
+  return std::nullopt;
+}
+
+std::optional<std::vector<std::string>> Settings::Names(const std::string& key,
+                                                        std::string* what) const {
+  std::vector<std::string> names;
+  const auto split = [&](const std::string& text) {
+    std::size_t start = 0;
+    for (;;) {
+      const std::size_t comma = text.find(',', start);
+      std::string item = text.substr(start, comma == std::string::npos ? comma : comma - start);
+      item.erase(0, item.find_first_not_of(" \t"));
+      item.erase(item.find_last_not_of(" \t") + 1);
+      if (item.empty()) throw Error(*what + ": empty name in '" + text + "'");
+      names.push_back(item);
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+  };
+  if (*options_.options.at(key)) {
+    *what = OptionName(key);
+    split(options_.values.at(key));
+    return names;
+  }
+  if (!config_ || !config_->Has(key)) return std::nullopt;
+  const YAML::Node node = config_->root()[key];
+  *what = config_->Where(node, key);
+  if (node.IsScalar()) {
+    split(node.Scalar());
+  } else if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      if (!node[i].IsScalar())
+        throw Error(config_->Where(node[i], key + "[" + std::to_string(i) + "]") +
+                    ": expected a column name");
+      names.push_back(node[i].Scalar());
+    }
+  } else {
+    throw Error(*what + ": expected a list of column names");
+  }
+  return names;
+}
+
+VectorX Settings::State(const std::string& key, int size, const std::string& reason) const {
+  std::string what;
+  const std::optional<VectorX> v = List(key, &what);
+  if (!v) return VectorX::Zero(size);
+  CheckSize(*v, size, what, reason);
+  return *v;
+}
+
 // ---- results ----
+
+void WriteCommandMembers(std::string_view subcommand, JsonWriter* json) {
+  json->Member("command", subcommand);
+  json->Member("version", kVersion);
+}
 
 void PrepareOutputDirectory(const std::filesystem::path& dir, std::string_view what) {
   std::error_code ec;

@@ -7,18 +7,23 @@
 
 #include <filesystem>
 #include <functional>
+#include <map>
+#include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "config.h"
 #include "motid/core/atomic_file.h"
 #include "motid/core/error.h"
 #include "motid/core/format.h"
+#include "motid/core/json_writer.h"
 #include "motid/model/model.h"
 #include "motid/spatial/types.h"
 
 namespace CLI {
 class App;
+class Option;
 }  // namespace CLI
 
 namespace motid::app {
@@ -56,18 +61,62 @@ void Progress(std::string_view subcommand, std::string_view message);
 
 // ---- values from the command line or a config file ----
 
-/// Parses a decimal floating-point number (finite; optional leading '+').
-/// @param what  the option or field named in the error, e.g. "--q" or "config.yaml:3: q".
-double ParseNumber(std::string_view text, std::string_view what);
-
-/// Parses a comma-separated list of numbers ("0.1,-2,3e-2"; blanks around items are allowed; an
-/// empty text is an empty vector).
-VectorX ParseNumberList(std::string_view text, std::string_view what);
+/// Comma-separated numbers (ParseNumbers of core/format.h, as is ParseNumber) as a vector.
+inline VectorX ParseNumberList(std::string_view text, std::string_view what) {
+  const std::vector<double> v = ParseNumbers(text, what);
+  return Eigen::Map<const VectorX>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
 
 /// Throws unless `values` has `expected` entries; the message states the expected size.
 void CheckSize(const VectorX& values, int expected, std::string_view what, std::string_view reason);
 
+// ---- settings that are options and config keys alike ----
+
+/// The command-line options of a subcommand whose every setting is also a config key: each key
+/// `foo_bar` is the option --foo-bar, bound to values[key].
+struct KeyOptions {
+  std::vector<std::string> keys;  ///< in the order they were added (and are listed in errors)
+  std::map<std::string, std::string> values;
+  std::map<std::string, CLI::Option*> options;
+
+  /// Declares --<key> (with '_' as '-') on `command` for each {key, {type name, help}}.
+  void Add(CLI::App* command,
+           const std::vector<std::pair<std::string, std::pair<std::string, std::string>>>& keys);
+};
+
+/// The keys q, qd and qdd of a state (nv comma-separated numbers each, default zeros), for
+/// KeyOptions::Add.
+std::vector<std::pair<std::string, std::pair<std::string, std::string>>> StateKeys();
+
+/// "--foo-bar" for the key "foo_bar".
+std::string OptionName(std::string_view key);
+
+/// The settings of such a subcommand: each from its option if given, else from its config key.
+/// Every error names the option, or the file, line and key.
+class Settings {
+ public:
+  /// Loads `config_path` (none when empty) and rejects keys that are not options.
+  Settings(const std::string& config_path, const KeyOptions& options);
+
+  /// The text of `key`, and in `what` the option or config location it came from.
+  std::optional<std::string> Text(const std::string& key, std::string* what) const;
+  std::optional<double> Number(const std::string& key, std::string* what) const;
+  /// A list: comma-separated on the command line, a YAML sequence in the config.
+  std::optional<VectorX> List(const std::string& key, std::string* what) const;
+  /// Names: comma-separated on the command line, a YAML sequence (or one string) in the config.
+  std::optional<std::vector<std::string>> Names(const std::string& key, std::string* what) const;
+  /// A state vector of `size` values (zeros when not given), `reason` naming the size.
+  VectorX State(const std::string& key, int size, const std::string& reason) const;
+
+ private:
+  const KeyOptions& options_;
+  std::optional<Config> config_;
+};
+
 // ---- results ----
+
+/// The first members of every JSON summary: "command" (the subcommand) and "version".
+void WriteCommandMembers(std::string_view subcommand, JsonWriter* json);
 
 /// Creates `dir` (and its parents) if needed. Throws motid::Error if it exists as a non-directory.
 void PrepareOutputDirectory(const std::filesystem::path& dir, std::string_view what);
