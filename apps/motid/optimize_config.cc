@@ -431,6 +431,19 @@ OptimizeRequest ResolveOptimizeRequest(const OptimizeArgs& args) {
   return req;
 }
 
-/// Samples from t0 to t1 with the given step (the last one at t1 exactly).
+OptimizeMotionOptions OptimizeRequest::MotionOptions() const {
+  OptimizeMotionOptions o;
+  o.spline = spline;
+  o.guess = guess;
+  o.step = step;
+  o.coarse_step = coarse_step;
+  o.terms = terms;
+  o.bound_scales = bound_scales;
+  o.problem_options = problem_options;
+  o.step_solver = step_solver;
+  o.final_solver = final_solver;
+  o.progress_every = progress_every;
+  return o;
+}
 
 }  // namespace motid::app

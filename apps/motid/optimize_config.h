@@ -7,15 +7,13 @@
 
 #include "common.h"
 #include "motid/bspline/bspline_trajectory.h"
+#include "motid/motion/optimize_motion.h"
 #include "motid/motion/solver.h"
 #include "motid/viz/camera.h"
 
 namespace motid::app {
 
-struct Waypoint {
-  double time = 0.0;
-  VectorX q;
-};
+using Waypoint = MotionWaypoint;
 
 struct OutputSettings {
   int num_snapshots = 9;
@@ -40,6 +38,9 @@ struct OptimizeRequest {
   int progress_every = 1;
   OutputSettings output;
   std::string out_dir;
+
+  /// The options of motid::OptimizeMotion() (progress unset).
+  OptimizeMotionOptions MotionOptions() const;
 };
 
 /// The command line of `motid optimize`; its options override the config.
