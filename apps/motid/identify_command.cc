@@ -1,12 +1,6 @@
 #include "identify_command.h"
 
-#include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
-#include <cstring>
-#include <fstream>
-#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -16,16 +10,11 @@
 #include <Eigen/LU>
 
 #include "motid/core/json_writer.h"
-#include "motid/ident/base_parameters.h"
-#include "motid/ident/consistent.h"
-#include "motid/ident/estimation.h"
-#include "motid/ident/signal.h"
-#include "motid/io/csv.h"
+#include "motid/ident/identify_report.h"
 #include "motid/model/coordinate_names.h"
 #include "motid/model/urdf.h"
-#include "motid/viz/plot.h"
+#include "motid/viz/column_plots.h"
 #include "parameters_config.h"
-#include "version.h"
 
 namespace motid::app {
 namespace {
@@ -33,45 +22,29 @@ namespace {
 namespace fs = std::filesystem;
 constexpr std::string_view kName = "identify";
 
-// ---- results ----
-
-std::string Csv(double x) { return FormatShortest(x); }
-
-std::string Quote(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
+// Measured (solid) and predicted (dashed, sample-major) torques, one panel per joint.
 void WriteTorquePlot(const fs::path& path, const std::string& title, const ProcessedLogs& d,
                      const VectorX& predicted, const std::vector<std::string>& joints) {
   const int nv = static_cast<int>(joints.size());
-  std::vector<PlotPanel> panels;
-  // At most ~2000 points per curve keep the picture readable.
-  const Eigen::Index n = d.t.size();
-  const Eigen::Index step = std::max<Eigen::Index>(1, n / 2000);
-  for (int j = 0; j < nv; ++j) {
-    PlotPanel panel;
-    PlotSeries measured, model;
-    measured.label = "measured";
-    model.label = "predicted";
-    model.style = LineStyle::kDashed;
-    measured.line_width = model.line_width = 1.5;
-    for (Eigen::Index k = 0; k < n; k += step) {
-      measured.x.push_back(d.t[k]);
-      model.x.push_back(d.t[k]);
-      measured.y.push_back(d.tau(k, j));
-      model.y.push_back(predicted[k * nv + j]);
-    }
-    panel.series = {measured, model};
-    panel.options.title = joints[j];
-    panel.options.x_label = "t [s]";
-    panel.options.y_label = "tau";
-    panel.options.width = 600;
-    panel.options.height = 300;
-    panels.push_back(panel);
-  }
-  WritePlotGrid(path.string(), panels, nv > 4 ? 2 : 1, title);
+  ColumnCurves measured, model;
+  measured.label = "measured";
+  measured.values = d.tau;
+  model.label = "predicted";
+  model.values =
+      Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+          predicted.data(), d.t.size(), nv);
+  model.style = LineStyle::kDashed;
+  measured.line_width = model.line_width = 1.5;
+  ColumnPlotOptions o;
+  o.title = title;
+  o.panel_titles = joints;
+  o.x_label = "t [s]";
+  o.y_labels = {"tau"};
+  o.width = 600;
+  o.height = 300;
+  o.columns = nv > 4 ? 2 : 1;
+  o.max_points = 2000;  // per curve, to keep the picture readable
+  WriteColumnPlots(path.string(), d.t, {measured, model}, o);
 }
 
 }  // namespace
@@ -80,14 +53,7 @@ int RunIdentify(const IdentifyRequest& request, std::ostream& out) {
   const Model& model = request.model;
   const int nv = model.nv();
   const std::vector<std::string> joints = CoordinateNames(model);
-  IdentifyFromLogsOptions options;
-  options.transmission = request.transmission;
-  options.processing = request.processing;
-  options.regressor = request.regressor;
-  options.method = request.method;
-  options.prior_weight = request.prior_weight;
-  options.condition_warning = request.condition_warning;
-  options.validation_fraction = request.validation_fraction;
+  IdentifyFromLogsOptions options = request.options;
   const std::string model_line = "model " + request.model_path.string() + " (" +
                                  std::to_string(model.num_links()) +
                                  " links, nv = " + std::to_string(nv) + "): ";
@@ -100,25 +66,11 @@ int RunIdentify(const IdentifyRequest& request, std::ostream& out) {
   std::optional<JointLogs> validation_logs;
   if (request.validation) validation_logs = ReadJointLogs(*request.validation, model);
   const IdentifyFromLogsResult id = IdentifyFromLogs(model, logs, validation_logs, options);
-  const ProcessedLogs &train = id.train, &valid = id.validation;
-  const bool has_validation = id.has_validation;
-  const BaseParameters& base = id.base;
-  const LeastSquaresResult& ls = id.least_squares;
-  const ConsistentResult& consistent = id.consistent;
-  const IdentificationFit &fit = id.fit, &fit_consistent = id.fit_consistent,
-                          &fit_valid = id.validation_fit,
-                          &fit_valid_consistent = id.validation_fit_consistent;
-  const VectorX &beta = id.beta, &prior = id.prior, &tau_valid = id.validation_tau;
-  const std::vector<std::string>& warnings = id.warnings;
-  const int p = id.num_standard_parameters, r = base.rank();
-  const char* method_name = IdentifyMethodName(request.method);
-  // ---- report ----
   std::ostringstream json_text;
   {
     JsonWriter json(&json_text);
     json.BeginObject();
-    json.Member("command", kName);
-    json.Member("version", kVersion);
+    WriteCommandMembers(kName, &json);
     json.Key("model");
     json.BeginObject();
     json.Member("path", request.model_path.string());
@@ -126,108 +78,37 @@ int RunIdentify(const IdentifyRequest& request, std::ostream& out) {
     json.Member("num_links", model.num_links());
     json.Member("nv", nv);
     json.EndObject();
-    json.Key("joints");
-    json.BeginArray();
-    for (const std::string& j : joints) json.String(j);
-    json.EndArray();
-    json.Member("method", method_name);
-    json.Member("training_samples", static_cast<int>(train.t.size()));
-    json.Member("validation_samples", has_validation ? static_cast<int>(valid.t.size()) : 0);
-    json.Member("sample_rate_hz", train.rate_hz);
-    json.Member("num_standard_parameters", p);
-    json.Member("num_base_parameters", r);
-    json.Member("condition_number", ls.condition_number);
-    json.Member("relative_error", fit.relative_error);
-    json.Member("rms_residual_per_joint", fit.rms_residual);
-    json.Member("rms_measured_per_joint", ls.rms_measured);
-    json.Member("noise_sigma_per_joint", ls.channel_sigma);
-    if (has_validation) {
-      json.Member("validation_rms_per_joint", fit_valid.rms_residual);
-      json.Member("validation_relative_error", fit_valid.relative_error);
-      json.Member("validation_rms_measured_per_joint", RmsPerChannel(tau_valid, nv));
-    }
-    json.Key("consistent");
-    json.BeginObject();
-    json.Member("relative_error", fit_consistent.relative_error);
-    json.Member("rms_residual_per_joint", fit_consistent.rms_residual);
-    if (has_validation) json.Member("validation_rms_per_joint", fit_valid_consistent.rms_residual);
-    json.Member("iterations", consistent.iterations);
-    json.Key("converged");
-    json.Bool(consistent.converged);
-    json.Member("prior_weight", request.prior_weight);
-    json.EndObject();
-    json.Key("base_parameters");
-    json.BeginArray();
-    for (int k = 0; k < r; ++k) {
-      json.BeginObject();
-      json.Member("expression", base.expressions[k]);
-      json.Member("value", beta[k]);
-      json.Member("std_dev", ls.std_dev[k]);
-      json.Member("relative_std_percent", ls.relative_std_percent[k]);
-      json.EndObject();
-    }
-    json.EndArray();
-    json.Key("warnings");
-    json.BeginArray();
-    for (const std::string& w : warnings) json.String(w);
-    json.EndArray();
+    WriteIdentifyReportMembers(model, options, id, &json);
     json.EndObject();
   }
-
-  // ---- summary on stdout ----
-  out << "model " << model.name() << ": nv = " << nv << ", " << p << " standard and " << r
-      << " base parameters, method " << method_name << "\n";
-  out << "training: " << train.t.size() << " samples; condition number "
-      << FormatShortest(ls.condition_number) << "; relative error " << std::setprecision(4)
-      << fit.relative_error << "\n";
-  out << std::left << std::setw(24) << "joint" << std::right << std::setw(14) << "rms tau"
-      << std::setw(14) << "rms residual" << (has_validation ? "  validation rms" : "") << "\n";
-  for (int j = 0; j < nv; ++j) {
-    out << std::left << std::setw(24) << joints[j] << std::right << std::setw(14)
-        << ls.rms_measured[j] << std::setw(14) << fit.rms_residual[j];
-    if (has_validation) out << std::setw(16) << fit_valid.rms_residual[j];
-    out << "\n";
-  }
-  out << "\nbase parameters (value, %sigma, combination)\n";
-  for (int k = 0; k < r; ++k)
-    out << std::setw(4) << k + 1 << std::setw(14) << beta[k] << std::setw(10)
-        << ls.relative_std_percent[k] << "  " << base.expressions[k] << "\n";
+  WriteIdentifyTable(model, options, id, out);
   out.flush();
   if (!out) throw std::runtime_error("cannot write the report to standard output");
 
   if (!request.out_dir.empty()) {
     const fs::path dir(request.out_dir);
-    std::ostringstream b;
-    b << "index,expression,value,std_dev,relative_std_percent\n";
-    for (int k = 0; k < r; ++k)
-      b << k + 1 << "," << Quote(base.expressions[k]) << "," << Csv(beta[k]) << ","
-        << Csv(ls.std_dev[k]) << "," << Csv(ls.relative_std_percent[k]) << "\n";
-    WriteFileAtomically(dir / "base_parameters.csv", b.str());
-    std::ostringstream s;
-    s << "name,value,prior\n";
-    for (int c = 0; c < p; ++c)
-      s << base.standard_names[c] << "," << Csv(consistent.phi[c]) << "," << Csv(prior[c]) << "\n";
-    WriteFileAtomically(dir / "standard_parameters.csv", s.str());
+    WriteFileAtomically(dir / "base_parameters.csv", BaseParametersCsv(id));
+    WriteFileAtomically(dir / "standard_parameters.csv", StandardParametersCsv(id));
     try {
-      WriteUrdf(ModelWithParameters(model, consistent.phi), (dir / "identified.urdf").string());
+      WriteUrdf(ModelWithParameters(model, id.consistent.phi), (dir / "identified.urdf").string());
     } catch (const Error& e) {
       throw std::runtime_error(std::string("identified.urdf: ") + e.what());
     }
     WriteFileAtomically(dir / "report.json", json_text.str());
     try {
-      WriteTorquePlot(dir / "torques.png", "training: measured and predicted torques", train,
-                      fit.predicted, joints);
-      if (has_validation)
+      WriteTorquePlot(dir / "torques.png", "training: measured and predicted torques", id.train,
+                      id.fit.predicted, joints);
+      if (id.has_validation)
         WriteTorquePlot(dir / "validation_torques.png",
-                        "validation: measured and predicted torques", valid, fit_valid.predicted,
-                        joints);
+                        "validation: measured and predicted torques", id.validation,
+                        id.validation_fit.predicted, joints);
     } catch (const Error& e) {
       throw std::runtime_error(e.what());
     }
     Progress(kName, "wrote " + dir.string() +
                         "/{base_parameters.csv, standard_parameters.csv, identified.urdf, "
                         "report.json, torques.png" +
-                        (has_validation ? std::string(", validation_torques.png}") : "}"));
+                        (id.has_validation ? std::string(", validation_torques.png}") : "}"));
   }
   return kExitSuccess;
 }
@@ -310,15 +191,16 @@ IdentifyRequest ResolveRequest(const IdentifyArgs& args) {
   if (root["validation"])
     request.validation = ReadDataSection(in, root["validation"], "validation");
   if (root["validation_fraction"]) {
-    request.validation_fraction = in.Number(root["validation_fraction"], "validation_fraction");
-    if (!(request.validation_fraction >= 0.0 && request.validation_fraction < 1.0))
+    request.options.validation_fraction =
+        in.Number(root["validation_fraction"], "validation_fraction");
+    if (!(request.options.validation_fraction >= 0.0 && request.options.validation_fraction < 1.0))
       throw Error(in.Where(root["validation_fraction"], "validation_fraction") +
                   ": must lie in [0, 1)");
   }
 
   if (const YAML::Node t = root["transmission"]) {
     config.Keys(t, "transmission", {"gear_ratios", "couplings", "position_offsets", "motor_terms"});
-    IdentifyTransmission& tr = request.transmission;
+    IdentifyTransmission& tr = request.options.transmission;
     tr.enabled = true;
     tr.R = MatrixX::Identity(nv, nv);
     tr.offsets = VectorX::Zero(nv);
@@ -356,7 +238,7 @@ IdentifyRequest ResolveRequest(const IdentifyArgs& args) {
     config.Keys(pr, "processing",
                 {"resample_hz", "time_range", "lowpass_hz", "filter_torques", "filter_order",
                  "trim", "decimate"});
-    IdentifyProcessing& p = request.processing;
+    IdentifyProcessing& p = request.options.processing;
     if (pr["resample_hz"]) p.resample_hz = in.Number(pr["resample_hz"], "processing.resample_hz");
     if (pr["time_range"]) {
       const VectorX r = in.Numbers(pr["time_range"], "processing.time_range");
@@ -375,20 +257,21 @@ IdentifyRequest ResolveRequest(const IdentifyArgs& args) {
     if (pr["decimate"]) p.decimate = in.Integer(pr["decimate"], "processing.decimate", 1, 100000);
   }
 
-  if (const YAML::Node pa = root["parameters"]) ReadRegressorParameters(in, pa, &request.regressor);
+  if (const YAML::Node pa = root["parameters"])
+    ReadRegressorParameters(in, pa, &request.options.regressor);
   if (*args.method_option) {
-    request.method = ParseMethod(args.method, "--method");
+    request.options.method = ParseMethod(args.method, "--method");
   } else if (root["method"]) {
-    request.method =
+    request.options.method =
         ParseMethod(in.String(root["method"], "method"), in.Where(root["method"], "method"));
   }
   if (root["prior_weight"]) {
-    request.prior_weight = in.Number(root["prior_weight"], "prior_weight");
-    if (!(request.prior_weight >= 0.0))
+    request.options.prior_weight = in.Number(root["prior_weight"], "prior_weight");
+    if (!(request.options.prior_weight >= 0.0))
       throw Error(in.Where(root["prior_weight"], "prior_weight") + ": must be >= 0");
   }
   if (root["condition_warning"])
-    request.condition_warning = in.Number(root["condition_warning"], "condition_warning");
+    request.options.condition_warning = in.Number(root["condition_warning"], "condition_warning");
 
   request.out_dir = args.common.out_dir;
   if (!request.out_dir.empty()) PrepareOutputDirectory(request.out_dir, "--out");

@@ -28,13 +28,9 @@ struct IdentifyRequest {
   Model model;
   IdentifyData data;
   std::optional<IdentifyData> validation;
-  double validation_fraction = 0.0;  ///< held-out tail of the run when there is no validation
-  IdentifyTransmission transmission;
-  IdentifyProcessing processing;
-  RegressorOptions regressor;
-  IdentifyMethod method = IdentifyMethod::kWls;
-  double prior_weight = 1e-6;
-  double condition_warning = 1000.0;
+  /// Transmission, processing, parameters, method, prior weight, condition warning and the
+  /// held-out tail of the run when there is no validation (progress unset).
+  IdentifyFromLogsOptions options;
   std::string out_dir;  ///< empty: write no files
 };
 
