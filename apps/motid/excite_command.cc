@@ -13,13 +13,12 @@
 #include <CLI/CLI.hpp>
 
 #include "excite_config.h"
-#include "motid/bspline/bspline_trajectory.h"
-#include "motid/bspline/fourier_trajectory.h"
 #include "motid/core/json_writer.h"
 #include "motid/excite/design_excitation.h"
+#include "motid/excite/excitation_report.h"
 #include "motid/io/csv.h"
 #include "motid/model/coordinate_names.h"
-#include "motid/viz/plot.h"
+#include "motid/viz/column_plots.h"
 #include "version.h"
 
 namespace motid::app {
@@ -29,41 +28,6 @@ namespace fs = std::filesystem;
 constexpr std::string_view kName = "excite";
 
 // ---- outputs ----
-
-std::string CoefficientsYaml(const ExciteRequest& req, const JointTrajectory& trajectory,
-                             const VectorX& params) {
-  std::ostringstream y;
-  const std::vector<std::string> names = CoordinateNames(req.model);
-  y << "# motid excite " << kVersion << ": the designed trajectory, from " << req.config_path
-    << "\n";
-  y << "joints: [";
-  for (std::size_t j = 0; j < names.size(); ++j) y << (j ? ", " : "") << names[j];
-  y << "]\nduration: " << FormatShortest(req.options.trajectory.duration) << "\n";
-  MatrixX c;
-  if (const auto* f = dynamic_cast<const FourierTrajectory*>(&trajectory)) {
-    y << "kind: fourier\n";
-    y << "# q_j(t) = q0_j + sum_l a_jl / (w l) sin(w l t) - b_jl / (w l) cos(w l t)\n";
-    y << "harmonics: " << f->num_harmonics() << "\n";
-    y << "base_frequency_rad_s: " << FormatShortest(f->base_frequency()) << "\n";
-    y << "# one row per joint: [q0, a_1 .. a_L, b_1 .. b_L]\n";
-    c = f->Coefficients(params);
-  } else if (const auto* b = dynamic_cast<const BSplineTrajectory*>(&trajectory)) {
-    y << "kind: bspline\ndegree: " << b->degree() << "\nspacing: " << FormatShortest(b->spacing())
-      << "\n# one row per joint: all control points c_0 .. c_n-1 (uniform knots, clamped ends)\n";
-    c = b->Coefficients(params);
-  }
-  y << "coefficients:\n";
-  for (Eigen::Index j = 0; j < c.rows(); ++j) {
-    y << "  - [";
-    for (Eigen::Index k = 0; k < c.cols(); ++k) y << (k ? ", " : "") << FormatShortest(c(j, k));
-    y << "]\n";
-  }
-  y << "parameters: [";
-  for (Eigen::Index k = 0; k < params.size(); ++k)
-    y << (k ? ", " : "") << FormatShortest(params[k]);
-  y << "]\n";
-  return y.str();
-}
 
 void WriteSamples(const fs::path& path, const std::vector<std::string>& names, const VectorX& t,
                   const std::vector<std::pair<std::string, const MatrixX*>>& blocks) {
@@ -84,55 +48,35 @@ void WriteSamples(const fs::path& path, const std::vector<std::string>& names, c
 void WritePlots(const fs::path& dir, const ExciteRequest& req, const VectorX& times,
                 const std::vector<const MatrixX*>& designed,
                 const std::vector<const MatrixX*>& base) {
-  const std::vector<std::string> names = CoordinateNames(req.model);
-  const std::vector<double> x(times.data(), times.data() + times.size());
   const char* file[] = {"positions.png", "velocities.png", "torques.png"};
   const char* what[] = {"position [rad]", "velocity [rad/s]", "torque [N m]"};
   const char* title[] = {"joint positions", "joint velocities", "joint torques"};
+  const DesignExcitationOptions& limits = req.options;
   for (int kind = 0; kind < 3; ++kind) {
-    std::vector<PlotPanel> panels;
-    for (std::size_t j = 0; j < names.size(); ++j) {
-      PlotPanel panel;
-      panel.options.title = names[j];
-      panel.options.x_label = "time [s]";
-      panel.options.y_label = what[kind];
-      panel.options.width = 640;
-      panel.options.height = 380;
-      for (int s = 0; s < 2; ++s) {
-        PlotSeries series;
-        series.label = s == 0 ? "designed" : "random baseline";
-        series.style = s == 0 ? LineStyle::kSolid : LineStyle::kDashed;
-        series.line_width = s == 0 ? 2.0 : 1.5;
-        series.x = x;
-        const MatrixX& m = *(s == 0 ? designed : base)[static_cast<std::size_t>(kind)];
-        for (Eigen::Index k = 0; k < m.rows(); ++k)
-          series.y.push_back(m(k, static_cast<Eigen::Index>(j)));
-        panel.series.push_back(std::move(series));
-      }
-      const Eigen::Index jj = static_cast<Eigen::Index>(j);
-      const double lo = kind == 0   ? req.options.q_lower[jj]
-                        : kind == 1 ? -req.options.qd_max[jj]
-                                    : -req.options.tau_max[jj];
-      const double hi = kind == 0   ? req.options.q_upper[jj]
-                        : kind == 1 ? req.options.qd_max[jj]
-                                    : req.options.tau_max[jj];
-      if (std::isfinite(lo)) panel.options.reference_lines.push_back({lo, "limit"});
-      if (std::isfinite(hi)) panel.options.reference_lines.push_back({hi, "limit"});
-      panels.push_back(std::move(panel));
+    ColumnCurves d, b;
+    d.label = "designed";
+    d.values = *designed[static_cast<std::size_t>(kind)];
+    b.label = "random baseline";
+    b.values = *base[static_cast<std::size_t>(kind)];
+    b.style = LineStyle::kDashed;
+    b.line_width = 1.5;
+    ColumnPlotOptions o;
+    o.title = title[kind];
+    o.panel_titles = CoordinateNames(req.model);
+    o.y_labels = {what[kind]};
+    for (Eigen::Index j = 0; j < req.model.nv(); ++j) {
+      const double lo = kind == 0   ? limits.q_lower[j]
+                        : kind == 1 ? -limits.qd_max[j]
+                                    : -limits.tau_max[j];
+      const double hi = kind == 0   ? limits.q_upper[j]
+                        : kind == 1 ? limits.qd_max[j]
+                                    : limits.tau_max[j];
+      o.reference_lines.emplace_back();
+      if (std::isfinite(lo)) o.reference_lines.back().push_back({lo, "limit"});
+      if (std::isfinite(hi)) o.reference_lines.back().push_back({hi, "limit"});
     }
-    WritePlotGrid((dir / file[kind]).string(), panels, 2, title[kind]);
+    WriteColumnPlots((dir / file[kind]).string(), times, {d, b}, o);
   }
-}
-
-void WriteValue(JsonWriter* json, const std::string& key, const CriterionValue& v) {
-  json->Key(key);
-  json->BeginObject();
-  json->Member("criterion", v.value);
-  json->Member("condition_number", v.condition_number);
-  json->Member("sigma_max", v.sigma_max);
-  json->Member("sigma_min", v.sigma_min);
-  json->Member("log_determinant", v.log_determinant);
-  json->EndObject();
 }
 
 int RunExcite(const ExciteRequest& req) {
@@ -149,73 +93,15 @@ int RunExcite(const ExciteRequest& req) {
   options.progress = [](const std::string& line) { Progress(kName, line); };
   const DesignExcitationResult r = DesignExcitation(model, options);
   const ExcitationDesign& design = r.design;
-  const BaseParameters& base = r.base;
 
   std::ostringstream out;
   JsonWriter json(&out);
   json.BeginObject();
-  json.Member("command", kName);
-  json.Member("version", kVersion);
+  WriteCommandMembers(kName, &json);
   json.Member("config", req.config_path);
   json.Member("model", model.name());
   json.Member("nv", model.nv());
-  json.Member("trajectory", ExcitationTrajectoryName(options.trajectory.kind));
-  json.Member("num_trajectory_parameters", r.trajectory->num_parameters());
-  json.Member("num_base_parameters", base.rank());
-  json.Member("criterion_kind", CriterionName(options.criterion.criterion));
-  json.Member("criterion", design.value.value);
-  json.Member("condition_number", design.value.condition_number);
-  json.Member("condition_number_at_output_rate", r.value_at_output_rate.condition_number);
-  json.Member("sigma_min", design.value.sigma_min);
-  json.Member("log_determinant", design.value.log_determinant);
-  json.Member("worst_limit_margin", design.worst_limit_margin);
-  json.Member("baseline_condition_number", design.baseline.condition_number);
-  json.Member("baseline_criterion", design.baseline.value);
-  json.Member("baseline_worst_limit_margin", design.baseline_worst_limit_margin);
-  json.Member("num_baseline", options.design.num_baseline);
-  json.Member("wall_time_s", r.wall_time_s);
-  json.Member("design_wall_time_s", design.wall_time_s);
-  json.Member("criterion_samples", static_cast<int>(r.criterion_times.size()));
-  json.Member("check_samples", static_cast<int>(r.check_times.size()));
-  json.Key("gradient");
-  json.BeginObject();
-  json.Member("analytic_s", r.gradient.analytic_s);
-  json.Member("finite_difference_s", r.gradient.finite_difference_s);
-  json.Member("speedup", r.gradient.finite_difference_s / r.gradient.analytic_s);
-  json.Member("max_relative_difference", r.gradient.max_relative_difference);
-  json.EndObject();
-  json.Member("best_start", design.best_start);
-  json.Key("starts");
-  json.BeginArray();
-  for (const ExcitationStart& s : design.starts) {
-    json.BeginObject();
-    json.Member("initial_condition_number", s.initial.condition_number);
-    json.Member("condition_number", s.final.condition_number);
-    json.Member("criterion", s.final.value);
-    json.Member("worst_limit_margin", s.worst_limit_margin);
-    json.Member("feasibility_scale", s.alpha);
-    json.Key("kept_start");
-    json.Bool(s.kept_start);
-    json.Member("iterations", s.iterations);
-    json.Member("penalty_stages", s.stages);
-    json.Member("message", s.message);
-    json.EndObject();
-  }
-  json.EndArray();
-  json.Key("limits");
-  json.BeginArray();
-  for (std::size_t t = 0; t < r.limits.size(); ++t) {
-    json.BeginObject();
-    json.Member("name", r.limit_names[t]);
-    json.Member("margin", -r.limits[t].max_violation);
-    json.Member("worst_time_s", r.limits[t].worst_time);
-    json.Member("min", r.limits[t].min_value);
-    json.Member("max", r.limits[t].max_value);
-    json.EndObject();
-  }
-  json.EndArray();
-  WriteValue(&json, "designed", design.value);
-  WriteValue(&json, "baseline", design.baseline);
+  WriteExcitationReportMembers(options, r, &json);
   json.EndObject();
   out << "\n";
   std::cout << out.str();
@@ -224,10 +110,17 @@ int RunExcite(const ExciteRequest& req) {
     const fs::path dir = req.out_dir;
     const std::vector<std::string> names = CoordinateNames(model);
     WriteFileAtomically(dir / "report.json", out.str());
-    WriteFileAtomically(dir / "coefficients.yaml",
-                        CoefficientsYaml(req, *r.trajectory, design.params));
-    WriteFileAtomically(dir / "baseline_coefficients.yaml",
-                        CoefficientsYaml(req, *r.trajectory, design.baseline_params));
+    const std::string header = std::string("motid excite ")
+                                   .append(kVersion)
+                                   .append(": the designed trajectory, from ")
+                                   .append(req.config_path);
+    const double duration = req.options.trajectory.duration;
+    WriteFileAtomically(
+        dir / "coefficients.yaml",
+        ExcitationCoefficientsYaml(model, header, duration, *r.trajectory, design.params));
+    WriteFileAtomically(
+        dir / "baseline_coefficients.yaml",
+        ExcitationCoefficientsYaml(model, header, duration, *r.trajectory, design.baseline_params));
     WriteSamples(dir / "trajectory.csv", names, r.output_times,
                  {{"q", &r.q}, {"qd", &r.qd}, {"qdd", &r.qdd}});
     // The model's torques along the trajectory, in the layout `motid identify` reads.
