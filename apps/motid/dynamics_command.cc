@@ -14,8 +14,8 @@
 #include "dynamics_config.h"
 #include "motid/core/atomic_file.h"
 #include "motid/core/json_writer.h"
-#include "motid/io/opensim_table.h"
-#include "motid/viz/plot.h"
+#include "motid/dynamics/dynamics_report.h"
+#include "motid/viz/column_plots.h"
 
 namespace motid::app {
 namespace {
@@ -35,17 +35,6 @@ bool IsXml(const std::string& path) {
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return std::tolower(c); });
   return ext == ".xml";
-}
-
-TimeTable Table(const std::string& name, const VectorX& time,
-                const std::vector<std::string>& labels, const MatrixX& values) {
-  TimeTable t;
-  t.name = name;
-  t.time = time;
-  t.labels = labels;
-  t.values = values;
-  t.in_degrees = false;
-  return t;
 }
 
 std::vector<double> Column(const Eigen::Ref<const MatrixX>& m, int c) {
@@ -71,34 +60,22 @@ PlotOptions Options(std::string title, std::string y_label) {
 void WriteOutputs(const fs::path& out, const DynamicsConfig& config, const DynamicsReport& report,
                   double wall_time) {
   const TrialDynamicsResult& r = report.result;
-  const std::vector<std::string> labels = r.ForceLabels();
-  std::vector<std::string> power_labels,
-      residual_labels = {"residual_fx", "residual_fy", "residual_fz",
-                         "residual_mx", "residual_my", "residual_mz"};
-  for (const std::string& c : r.coordinate_names) power_labels.push_back(c + "_power");
-  WriteOpenSimTable(out / "inverse_dynamics.sto", Table("Inverse Dynamics Generalized Forces",
-                                                        r.time, labels, r.generalized_forces));
-  WriteOpenSimTable(out / "joint_powers.sto",
-                    Table("Joint Powers", r.time, power_labels, r.powers));
-  MatrixX residuals(r.time.size(), 6);
-  residuals << r.residual_force, r.residual_moment;
-  WriteOpenSimTable(out / "residuals.sto",
-                    Table("Root Residuals", r.time, residual_labels, residuals));
+  WriteDynamicsTables(out, r);
 
   // Moments (and forces) per coordinate, one panel each.
+  ColumnCurves moments;
+  moments.values = r.generalized_forces;
+  ColumnPlotOptions o;
+  o.title = "Generalized forces per coordinate";
+  o.panel_titles = r.coordinate_names;
+  for (std::size_t c = 0; c < r.coordinate_names.size(); ++c)
+    o.y_labels.push_back(r.rotational[c] ? "moment [N m]" : "force [N]");
+  o.width = 420;
+  o.height = 280;
+  o.columns = config.plot_columns;
+  o.legend = LegendPosition::kNone;
+  WriteColumnPlots((out / "moments.png").string(), r.time, {moments}, o);
   const std::vector<double> t(r.time.data(), r.time.data() + r.time.size());
-  std::vector<PlotPanel> panels;
-  for (std::size_t c = 0; c < labels.size(); ++c) {
-    PlotPanel p;
-    p.series.push_back(Series("", t, Column(r.generalized_forces, static_cast<int>(c))));
-    p.options = Options(r.coordinate_names[c], r.rotational[c] ? "moment [N m]" : "force [N]");
-    p.options.width = 420;
-    p.options.height = 280;
-    p.options.legend = LegendPosition::kNone;
-    panels.push_back(std::move(p));
-  }
-  WritePlotGrid((out / "moments.png").string(), panels, config.plot_columns,
-                "Generalized forces per coordinate");
   std::vector<PlotPanel> residual_panels(2);
   const char* axes[3] = {"x", "y", "z"};
   for (int k = 0; k < 3; ++k) {
@@ -116,31 +93,7 @@ void WriteOutputs(const fs::path& out, const DynamicsConfig& config, const Dynam
   JsonWriter j(&s);
   j.BeginObject();
   j.Member("source", config.source);
-  j.Member("model", config.request.model.string());
-  j.Member("model_format", report.model_format);
-  j.Member("coordinates", config.request.coordinates.string());
-  j.Member("external_loads",
-           config.request.external_loads.empty()
-               ? (config.request.c3d.empty() ? std::string("none") : config.request.c3d.string())
-               : config.request.external_loads.string());
-  j.Key("plate_bodies");
-  j.BeginArray();
-  for (const std::string& b : report.plate_bodies) b.empty() ? j.Null() : j.String(b);
-  j.EndArray();
-  j.Member("lowpass_hz", config.request.trial.cutoff_hz);
-  j.Member("frames", static_cast<int>(r.time.size()));
-  j.Member("start_time_s", r.time.size() > 0 ? r.time[0] : 0.0);
-  j.Member("end_time_s", r.time.size() > 0 ? r.time[r.time.size() - 1] : 0.0);
-  j.Member("residual_force_rms_n", report.residual_force_rms);
-  j.Member("residual_moment_rms_nm", report.residual_moment_rms);
-  j.Member("residual_force_peak_n", report.residual_force_peak);
-  j.Member("residual_moment_peak_nm", report.residual_moment_peak);
-  j.Key("missing_coordinates");
-  j.BeginArray();
-  for (const std::string& m : r.missing_coordinates) j.String(m);
-  j.EndArray();
-  j.Member("wall_time_s", wall_time);
-  j.Member("frames_per_second", wall_time > 0 ? r.time.size() / wall_time : 0.0);
+  WriteDynamicsSummaryMembers(config.request, report, wall_time, &j);
   j.EndObject();
   s << '\n';
   WriteFileAtomically(out / "summary.json", s.str());
