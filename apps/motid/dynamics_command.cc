@@ -13,6 +13,7 @@
 
 #include "dynamics_config.h"
 #include "motid/core/atomic_file.h"
+#include "motid/core/file_extension.h"
 #include "motid/core/json_writer.h"
 #include "motid/dynamics/dynamics_report.h"
 #include "motid/viz/column_plots.h"
@@ -29,13 +30,6 @@ struct DynamicsArgs {
   bool lowpass_given = false;
   std::string time;  // "T0,T1"
 };
-
-bool IsXml(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return std::tolower(c); });
-  return ext == ".xml";
-}
 
 std::vector<double> Column(const Eigen::Ref<const MatrixX>& m, int c) {
   return std::vector<double>(m.col(c).data(), m.col(c).data() + m.rows());
@@ -104,7 +98,7 @@ int Run(const DynamicsArgs& args) {
   if (args.common.config_path.empty())
     throw Error("a config is required: motid dynamics CONFIG.yaml|SETUP.xml [--out DIR]");
   DynamicsConfig config;
-  if (IsXml(args.common.config_path)) {
+  if (LowerCaseExtension(args.common.config_path) == ".xml") {
     config = ReadDynamicsSetup(args.common.config_path);
   } else {
     config = ReadDynamicsConfig(Config::Load(args.common.config_path));

@@ -1,7 +1,6 @@
 #include "render_command.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -13,6 +12,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "motid/core/file_extension.h"
 #include "motid/io/marker_file.h"
 #include "motid/io/marker_set.h"
 #include "motid/viz/scene.h"
@@ -26,12 +26,6 @@ struct RenderArgs {
   CommonOptions common;
   KeyOptions keys;  // every setting is an option and a config key (options win)
 };
-
-std::string Extension(const std::string& path) {
-  std::string e = std::filesystem::path(path).extension().string();
-  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return e;
-}
 
 void RequireFile(const std::string& path, const std::string& what) {
   std::error_code ec;
@@ -104,7 +98,8 @@ Request ResolvePlot(const Settings& settings, const std::string& path, const std
     throw Error("--width/--height: a plot needs at least 200 x 150 pixels");
   const std::optional<std::string> output = settings.Text("output", &w);
   if (!output) throw Error("--output: no output file given (a .png for --plot)");
-  if (Extension(*output) != ".png") throw Error(w + ": '" + *output + "': a plot is a .png");
+  if (LowerCaseExtension(*output) != ".png")
+    throw Error(w + ": '" + *output + "': a plot is a .png");
   r.output = *output;
   const std::filesystem::path folder = std::filesystem::path(r.output).parent_path();
   if (!folder.empty()) PrepareOutputDirectory(folder, w);
@@ -154,7 +149,7 @@ Request Resolve(const RenderArgs& args) {
   if (const auto path = settings.Text("measured", &what)) {
     RequireFile(*path, what);
     if (!IsMarkerFile(*path))
-      throw Error(what + ": '" + *path + "': unknown marker format '" + Extension(*path) +
+      throw Error(what + ": '" + *path + "': unknown marker format '" + LowerCaseExtension(*path) +
                   "' (trc, c3d)");
     r.scene.measured = ReadMarkerFile(*path);
     if (r.scene.measured->num_frames() == 0) throw Error(what + ": '" + *path + "' has no frames");

@@ -6,6 +6,7 @@
 
 #include "motid/cmtm/kinematics.h"
 #include "motid/core/error.h"
+#include "motid/core/file_extension.h"
 #include "motid/dynamics/external_loads.h"
 #include "motid/dynamics/plate_loads.h"
 #include "motid/io/c3d.h"
@@ -17,14 +18,8 @@
 namespace motid {
 namespace {
 
-std::string LowerExtension(const std::filesystem::path& p) {
-  std::string e = p.extension().string();
-  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return e;
-}
-
 TimeTable ReadCoordinates(const std::filesystem::path& path) {
-  const std::string ext = LowerExtension(path);
+  const std::string ext = LowerCaseExtension(path);
   if (ext == ".mot" || ext == ".sto") return ReadOpenSimTable(path);
   if (ext == ".csv") return ReadCsv(path);
   throw Error(path.string() + ": coordinates must be a .mot, .sto or .csv file");

@@ -1,9 +1,9 @@
 #include "motid/io/convert.h"
 
-#include <cctype>
 #include <cmath>
 
 #include "motid/core/error.h"
+#include "motid/core/file_extension.h"
 #include "motid/core/format.h"
 #include "motid/io/c3d.h"
 #include "motid/io/csv.h"
@@ -15,18 +15,13 @@ namespace motid {
 
 namespace {
 
-std::string Extension(const std::filesystem::path& path) {
-  std::string e = path.extension().string();
-  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return e;
-}
-
 // The force plates of a C3D file in the layout of OpenSim's ground-reaction files: per plate
 // f<k>_1..3 (N), p<k>_1..3 and m<k>_1..3 in the C3D's own length unit unless options.units says.
 ConvertResult ConvertForces(const std::string& in, const std::string& out,
                             const ConvertOptions& options) {
-  const std::string out_ext = Extension(out);
-  if (Extension(in) != ".c3d") throw Error(in + ": --forces reads the plates of a .c3d file");
+  const std::string out_ext = LowerCaseExtension(out);
+  if (LowerCaseExtension(in) != ".c3d")
+    throw Error(in + ": --forces reads the plates of a .c3d file");
   if (out_ext != ".sto" && out_ext != ".mot" && out_ext != ".csv")
     throw Error(out + ": force plates convert to sto, mot or csv, not '" + out_ext + "'");
   std::string why;
@@ -118,7 +113,7 @@ bool ConvertOptions::IsValid(std::string* why) const {
 ConvertResult ConvertFile(const std::filesystem::path& in_path,
                           const std::filesystem::path& out_path, const ConvertOptions& options) {
   const std::string in = in_path.string(), out = out_path.string();
-  const std::string in_ext = Extension(in), out_ext = Extension(out);
+  const std::string in_ext = LowerCaseExtension(in), out_ext = LowerCaseExtension(out);
   if (options.forces) return ConvertForces(in, out, options);
   const bool markers_in = IsMarkerFile(in);
   const bool table_in = in_ext == ".mot" || in_ext == ".sto";

@@ -1,7 +1,6 @@
 #include "motid/viz/scene.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +10,7 @@
 #include "motid/cmtm/data.h"
 #include "motid/cmtm/kinematics.h"
 #include "motid/core/error.h"
+#include "motid/core/file_extension.h"
 #include "motid/core/format.h"
 #include "motid/io/csv.h"
 #include "motid/io/opensim_table.h"
@@ -27,12 +27,6 @@ namespace motid {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-
-std::string Extension(const std::string& path) {
-  std::string e = std::filesystem::path(path).extension().string();
-  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return e;
-}
 
 struct Scene {
   std::vector<Vector3> model_markers;     ///< model markers, then NaN for unmatched measured ones
@@ -117,7 +111,7 @@ TimeTable ReadTableFile(const std::string& path, const std::string& what) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw Error(what + ": '" + path + "': no such file");
-  const std::string ext = Extension(path);
+  const std::string ext = LowerCaseExtension(path);
   if (ext == ".csv") return ReadCsv(path);
   if (ext == ".mot" || ext == ".sto") return ReadOpenSimTable(path);
   throw Error(what + ": '" + path + "': unknown table format '" + ext + "' (csv, mot, sto)");
@@ -175,7 +169,7 @@ int NearestFrame(const MarkerTrajectories& m, double time) {
   return std::abs(t[best] - time) <= half + 1e-9 ? best : -1;
 }
 
-bool SceneOptions::video() const { return Extension(output) != ".png"; }
+bool SceneOptions::video() const { return LowerCaseExtension(output) != ".png"; }
 
 SceneResult PlotTableColumns(const TimeTable& t, const std::string& title, int width, int height,
                              const std::string& output) {
@@ -256,7 +250,7 @@ SceneResult RenderScene(const Model& model, const SceneOptions& r) {
   } else if (times.size() > 1 && times.back() > times.front()) {
     options.fps = static_cast<double>(times.size() - 1) / (times.back() - times.front());
   }
-  const std::string ext = Extension(r.output);
+  const std::string ext = LowerCaseExtension(r.output);
   if (ext == ".mp4")
     options.formats = {VideoFormat::kMp4, VideoFormat::kAvi, VideoFormat::kImageSequence};
   else if (ext == ".avi")
