@@ -34,6 +34,9 @@ int Run(const ConvertArgs& a) {
         {{"origin", ForcePlatePoint::kOrigin}, {"cop", ForcePlatePoint::kCop}});
   }
   options.cop_threshold = a.cop_threshold;
+  options.prepare_output_folder = [](const std::filesystem::path& folder) {
+    PrepareOutputDirectory(folder, "OUT");
+  };
   const ConvertResult result = ConvertFile(a.in, a.out, options);
   Progress(kName, "wrote " + result.description + " to " + a.out);
   return kExitSuccess;

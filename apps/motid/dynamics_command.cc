@@ -13,9 +13,10 @@
 
 #include "dynamics_config.h"
 #include "motid/core/atomic_file.h"
-#include "motid/core/file_extension.h"
 #include "motid/core/json_writer.h"
+#include "motid/core/progress.h"
 #include "motid/dynamics/dynamics_report.h"
+#include "motid/dynamics/dynamics_summary.h"
 #include "motid/viz/column_plots.h"
 
 namespace motid::app {
@@ -47,7 +48,7 @@ PlotOptions Options(std::string title, std::string y_label) {
   PlotOptions o;
   o.title = std::move(title);
   o.x_label = "time [s]";
-  o.y_label = std::move(y_label);
+  o.y_label = std::move(y_label);  // units: the callers pass "moment [N m]", "force [N]"
   return o;
 }
 
@@ -87,7 +88,7 @@ void WriteOutputs(const fs::path& out, const DynamicsConfig& config, const Dynam
   JsonWriter j(&s);
   j.BeginObject();
   j.Member("source", config.source);
-  WriteDynamicsSummaryMembers(config.request, report, wall_time, &j);
+  WriteDynamicsSummary(config.request, report, wall_time, &j);
   j.EndObject();
   s << '\n';
   WriteFileAtomically(out / "summary.json", s.str());
@@ -97,12 +98,7 @@ int Run(const DynamicsArgs& args) {
   const auto start = std::chrono::steady_clock::now();
   if (args.common.config_path.empty())
     throw Error("a config is required: motid dynamics CONFIG.yaml|SETUP.xml [--out DIR]");
-  DynamicsConfig config;
-  if (LowerCaseExtension(args.common.config_path) == ".xml") {
-    config = ReadDynamicsSetup(args.common.config_path);
-  } else {
-    config = ReadDynamicsConfig(Config::Load(args.common.config_path));
-  }
+  DynamicsConfig config = ReadDynamicsFile(args.common.config_path);
   if (args.lowpass_given) {
     if (!std::isfinite(args.lowpass_hz)) throw Error("--lowpass-hz must be a finite number");
     config.request.trial.cutoff_hz = args.lowpass_hz;
@@ -119,15 +115,12 @@ int Run(const DynamicsArgs& args) {
   if (!args.common.out_dir.empty()) PrepareOutputDirectory(args.common.out_dir, "--out");
 
   Progress(kName, "model " + config.request.model.string());
-  auto last = std::chrono::steady_clock::now();
-  config.request.trial.progress = [&last](int done, int total) {
-    const auto now = std::chrono::steady_clock::now();
-    if (done == total || now - last > std::chrono::seconds(2)) {
-      Progress(kName, std::to_string(done) + " of " + std::to_string(total) + " frames");
-      last = now;
-    }
+  ProgressReporter reporter(&std::cerr, StderrProgressOptions(std::string("motid ").append(kName)));
+  config.request.trial.progress = [&reporter](int done, int total) {
+    reporter.Update(done, total, "frames");
   };
   const DynamicsReport report = RunDynamics(config.request);
+  reporter.Finish();
   for (const std::string& note : report.notes) Progress(kName, note);
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

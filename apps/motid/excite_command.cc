@@ -4,7 +4,6 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <mutex>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -14,10 +13,15 @@
 
 #include "excite_config.h"
 #include "motid/core/json_writer.h"
+#include "motid/core/progress.h"
 #include "motid/excite/design_excitation.h"
 #include "motid/excite/excitation_report.h"
+#include "motid/excite/excite_summary.h"
 #include "motid/io/csv.h"
+#include "motid/io/number_format.h"
+#include "motid/io/trajectory_file.h"
 #include "motid/model/coordinate_names.h"
+#include "motid/viz/axis_labels.h"
 #include "motid/viz/column_plots.h"
 #include "version.h"
 
@@ -49,7 +53,8 @@ void WritePlots(const fs::path& dir, const ExciteRequest& req, const VectorX& ti
                 const std::vector<const MatrixX*>& designed,
                 const std::vector<const MatrixX*>& base) {
   const char* file[] = {"positions.png", "velocities.png", "torques.png"};
-  const char* what[] = {"position [rad]", "velocity [rad/s]", "torque [N m]"};
+  const JointQuantity what[] = {JointQuantity::kPosition, JointQuantity::kVelocity,
+                                JointQuantity::kTorque};
   const char* title[] = {"joint positions", "joint velocities", "joint torques"};
   const DesignExcitationOptions& limits = req.options;
   for (int kind = 0; kind < 3; ++kind) {
@@ -63,8 +68,8 @@ void WritePlots(const fs::path& dir, const ExciteRequest& req, const VectorX& ti
     ColumnPlotOptions o;
     o.title = title[kind];
     o.panel_titles = CoordinateNames(req.model);
-    o.y_labels = {what[kind]};
     for (Eigen::Index j = 0; j < req.model.nv(); ++j) {
+      o.y_labels.push_back(JointQuantityLabel(req.model, static_cast<int>(j), what[kind]));
       const double lo = kind == 0   ? limits.q_lower[j]
                         : kind == 1 ? -limits.qd_max[j]
                                     : -limits.tau_max[j];
@@ -82,16 +87,20 @@ void WritePlots(const fs::path& dir, const ExciteRequest& req, const VectorX& ti
 int RunExcite(const ExciteRequest& req) {
   const Model& model = req.model;
   DesignExcitationOptions options = req.options;
-  std::mutex mutex;
-  options.design.progress = [&mutex](int start, int stage, int iteration, double cost) {
-    std::lock_guard<std::mutex> lock(mutex);
-    Progress(kName, "start " + std::to_string(start) + " stage " + std::to_string(stage) +
-                        " iteration " + std::to_string(iteration) + ": cost " +
-                        FormatShortest(cost));
+  ProgressReporter reporter(&std::cerr, StderrProgressOptions(std::string("motid ").append(kName)));
+  options.design.candidate_progress = [&reporter](int done, int total) {
+    reporter.Update(done, total, "random feasible candidates");
+  };
+  options.design.progress = [&reporter, max = options.design.max_iterations](
+                                int start, int stage, int iteration, double cost) {
+    reporter.Update(iteration, max, "iterations",
+                    "start " + std::to_string(start) + " stage " + std::to_string(stage) +
+                        ", cost " + FormatDigits(cost, 5));
     return true;
   };
-  options.progress = [](const std::string& line) { Progress(kName, line); };
+  options.progress = [&reporter](const std::string& line) { reporter.Message(line); };
   const DesignExcitationResult r = DesignExcitation(model, options);
+  reporter.Finish();
   const ExcitationDesign& design = r.design;
 
   std::ostringstream out;
@@ -99,9 +108,7 @@ int RunExcite(const ExciteRequest& req) {
   json.BeginObject();
   WriteCommandMembers(kName, &json);
   json.Member("config", req.config_path);
-  json.Member("model", model.name());
-  json.Member("nv", model.nv());
-  WriteExcitationReportMembers(options, r, &json);
+  WriteExciteSummary(model, options, r, &json);
   json.EndObject();
   out << "\n";
   std::cout << out.str();
@@ -121,8 +128,13 @@ int RunExcite(const ExciteRequest& req) {
     WriteFileAtomically(
         dir / "baseline_coefficients.yaml",
         ExcitationCoefficientsYaml(model, header, duration, *r.trajectory, design.baseline_params));
-    WriteSamples(dir / "trajectory.csv", names, r.output_times,
-                 {{"q", &r.q}, {"qd", &r.qd}, {"qdd", &r.qdd}});
+    SampledTrajectory trajectory;
+    trajectory.names = names;
+    trajectory.time = r.output_times;
+    trajectory.q = r.q;
+    trajectory.qd = r.qd;
+    trajectory.qdd = r.qdd;
+    WriteTrajectory(dir / "trajectory.csv", trajectory);
     // The model's torques along the trajectory, in the layout `motid identify` reads.
     WriteSamples(dir / "model_torques.csv", names, r.output_times,
                  {{"q", &r.q}, {"qd", &r.qd}, {"tau", &r.tau}});

@@ -1,6 +1,8 @@
 #include "identify_command.h"
 
 #include <cmath>
+#include <functional>
+#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -11,8 +13,11 @@
 
 #include "motid/core/json_writer.h"
 #include "motid/ident/identify_report.h"
+#include "motid/ident/identify_summary.h"
+#include "motid/io/number_format.h"
 #include "motid/model/coordinate_names.h"
 #include "motid/model/urdf.h"
+#include "motid/viz/axis_labels.h"
 #include "motid/viz/column_plots.h"
 #include "parameters_config.h"
 
@@ -24,7 +29,8 @@ constexpr std::string_view kName = "identify";
 
 // Measured (solid) and predicted (dashed, sample-major) torques, one panel per joint.
 void WriteTorquePlot(const fs::path& path, const std::string& title, const ProcessedLogs& d,
-                     const VectorX& predicted, const std::vector<std::string>& joints) {
+                     const VectorX& predicted, const std::vector<std::string>& joints,
+                     const Model& robot) {
   const int nv = static_cast<int>(joints.size());
   ColumnCurves measured, model;
   measured.label = "measured";
@@ -38,8 +44,9 @@ void WriteTorquePlot(const fs::path& path, const std::string& title, const Proce
   ColumnPlotOptions o;
   o.title = title;
   o.panel_titles = joints;
-  o.x_label = "t [s]";
-  o.y_labels = {"tau"};
+  o.x_label = AxisLabel("time", "s");
+  for (int j = 0; j < nv; ++j)
+    o.y_labels.push_back(JointQuantityLabel(robot, j, JointQuantity::kTorque));
   o.width = 600;
   o.height = 300;
   o.columns = nv > 4 ? 2 : 1;
@@ -49,39 +56,69 @@ void WriteTorquePlot(const fs::path& path, const std::string& title, const Proce
 
 }  // namespace
 
-int RunIdentify(const IdentifyRequest& request, std::ostream& out) {
+IdentifyFromLogsOptions IdentifyOptions(const IdentifyRequest& request) { return request.options; }
+
+IdentifyFromLogsResult Identify(const IdentifyRequest& request,
+                                const std::function<void(const std::string&)>& progress) {
   const Model& model = request.model;
-  const int nv = model.nv();
-  const std::vector<std::string> joints = CoordinateNames(model);
   IdentifyFromLogsOptions options = request.options;
   const std::string model_line = "model " + request.model_path.string() + " (" +
                                  std::to_string(model.num_links()) +
-                                 " links, nv = " + std::to_string(nv) + "): ";
+                                 " links, nv = " + std::to_string(model.nv()) + "): ";
   bool first = true;
   options.progress = [&](const std::string& line) {
-    Progress(kName, first ? model_line + line : line);
+    if (progress) progress(first ? model_line + line : line);
     first = false;
   };
   const JointLogs logs = ReadJointLogs(request.data, model);
   std::optional<JointLogs> validation_logs;
   if (request.validation) validation_logs = ReadJointLogs(*request.validation, model);
-  const IdentifyFromLogsResult id = IdentifyFromLogs(model, logs, validation_logs, options);
+  return IdentifyFromLogs(model, logs, validation_logs, options);
+}
+
+int RunIdentify(const IdentifyRequest& request, std::ostream& out) {
+  const Model& model = request.model;
+  const int nv = model.nv();
+  const std::vector<std::string> joints = CoordinateNames(model);
+  const IdentifyFromLogsResult id =
+      Identify(request, [](const std::string& line) { Progress(kName, line); });
+  const LeastSquaresResult& ls = id.least_squares;
+  const int r = id.base.rank();
   std::ostringstream json_text;
   {
     JsonWriter json(&json_text);
     json.BeginObject();
     WriteCommandMembers(kName, &json);
-    json.Key("model");
-    json.BeginObject();
-    json.Member("path", request.model_path.string());
-    json.Member("name", model.name());
-    json.Member("num_links", model.num_links());
-    json.Member("nv", nv);
-    json.EndObject();
-    WriteIdentifyReportMembers(model, options, id, &json);
+    WriteIdentifySummary(model, request.model_path.string(), request.options, id, &json);
     json.EndObject();
   }
-  WriteIdentifyTable(model, options, id, out);
+
+  // ---- summary on stdout ----
+  out << "model " << model.name() << ": nv = " << nv << ", " << id.num_standard_parameters
+      << " standard and " << r << " base parameters, method "
+      << IdentifyMethodName(request.options.method) << "\n";
+  out << "training: " << id.train.t.size() << " samples; condition number "
+      << FormatDigits(ls.condition_number, 4) << "; relative error "
+      << FormatDigits(id.fit.relative_error, 4) << "\n";
+  bool any_translation = false;
+  for (int j = 0; j < nv; ++j) any_translation = any_translation || IsTranslation(model, j);
+  const std::string unit = any_translation ? "N m or N" : "N m";
+  std::vector<TableColumn> columns = {{"rms tau", unit, 4}, {"rms residual", unit, 4}};
+  if (id.has_validation) columns.push_back({"validation rms", unit, 4});
+  MatrixX rms(nv, static_cast<Eigen::Index>(columns.size()));
+  for (int j = 0; j < nv; ++j) {
+    rms(j, 0) = ls.rms_measured[j];
+    rms(j, 1) = id.fit.rms_residual[j];
+    if (id.has_validation) rms(j, 2) = id.validation_fit.rms_residual[j];
+  }
+  out << FormatTable("joint", joints, columns, rms);
+  out << "\nbase parameters (SI units: kg, kg m, kg m^2; friction N m s/rad and N m; rotor inertia "
+         "kg m^2)\n";
+  out << std::setw(5) << "index" << std::setw(12) << "value" << std::setw(11) << "sigma [%]"
+      << "  combination\n";
+  for (int k = 0; k < r; ++k)
+    out << std::setw(5) << k + 1 << std::setw(12) << FormatDigits(id.beta[k], 5) << std::setw(11)
+        << FormatDigits(ls.relative_std_percent[k], 3) << "  " << id.base.expressions[k] << "\n";
   out.flush();
   if (!out) throw std::runtime_error("cannot write the report to standard output");
 
@@ -97,11 +134,11 @@ int RunIdentify(const IdentifyRequest& request, std::ostream& out) {
     WriteFileAtomically(dir / "report.json", json_text.str());
     try {
       WriteTorquePlot(dir / "torques.png", "training: measured and predicted torques", id.train,
-                      id.fit.predicted, joints);
+                      id.fit.predicted, joints, model);
       if (id.has_validation)
         WriteTorquePlot(dir / "validation_torques.png",
                         "validation: measured and predicted torques", id.validation,
-                        id.validation_fit.predicted, joints);
+                        id.validation_fit.predicted, joints, model);
     } catch (const Error& e) {
       throw std::runtime_error(e.what());
     }
@@ -116,12 +153,6 @@ int RunIdentify(const IdentifyRequest& request, std::ostream& out) {
 // ---- configuration ----
 
 namespace {
-
-struct IdentifyArgs {
-  CommonOptions common;
-  std::string method;
-  CLI::Option* method_option = nullptr;
-};
 
 IdentifyMethod ParseMethod(const std::string& text, const std::string& what) {
   return Config::EnumFromText<IdentifyMethod>(text, what,
@@ -162,7 +193,9 @@ IdentifyData ReadDataSection(const Config& in, const YAML::Node& node, const std
   return d;
 }
 
-IdentifyRequest ResolveRequest(const IdentifyArgs& args) {
+}  // namespace
+
+IdentifyRequest ReadIdentifyRequest(const IdentifyArgs& args) {
   if (args.common.config_path.empty())
     throw Error("CONFIG: motid identify needs a config file (see 'motid identify --help')");
   const Config config = Config::Load(args.common.config_path);
@@ -239,7 +272,8 @@ IdentifyRequest ResolveRequest(const IdentifyArgs& args) {
                 {"resample_hz", "time_range", "lowpass_hz", "filter_torques", "filter_order",
                  "trim", "decimate"});
     IdentifyProcessing& p = request.options.processing;
-    if (pr["resample_hz"]) p.resample_hz = in.Number(pr["resample_hz"], "processing.resample_hz");
+    if (pr["resample_hz"])
+      p.resample_hz = in.NonNegative(pr["resample_hz"], "processing.resample_hz");
     if (pr["time_range"]) {
       const VectorX r = in.Numbers(pr["time_range"], "processing.time_range");
       if (r.size() != 2 || !(r[1] > r[0]))
@@ -248,7 +282,7 @@ IdentifyRequest ResolveRequest(const IdentifyArgs& args) {
       p.time_begin = r[0];
       p.time_end = r[1];
     }
-    if (pr["lowpass_hz"]) p.lowpass_hz = in.Number(pr["lowpass_hz"], "processing.lowpass_hz");
+    if (pr["lowpass_hz"]) p.lowpass_hz = in.NonNegative(pr["lowpass_hz"], "processing.lowpass_hz");
     if (pr["filter_torques"])
       p.filter_torques = in.Bool(pr["filter_torques"], "processing.filter_torques");
     if (pr["filter_order"])
@@ -259,7 +293,7 @@ IdentifyRequest ResolveRequest(const IdentifyArgs& args) {
 
   if (const YAML::Node pa = root["parameters"])
     ReadRegressorParameters(in, pa, &request.options.regressor);
-  if (*args.method_option) {
+  if (args.method_option && *args.method_option) {
     request.options.method = ParseMethod(args.method, "--method");
   } else if (root["method"]) {
     request.options.method =
@@ -278,8 +312,6 @@ IdentifyRequest ResolveRequest(const IdentifyArgs& args) {
   return request;
 }
 
-}  // namespace
-
 SubcommandAction AddIdentifyCommand(CLI::App* command) {
   auto args = std::make_shared<IdentifyArgs>();
   AddCommonOptions(command, &args->common);
@@ -292,7 +324,7 @@ SubcommandAction AddIdentifyCommand(CLI::App* command) {
       "The config names the URDF, the data files and the processing; docs/identification.md "
       "describes every key. With --out DIR: base_parameters.csv, standard_parameters.csv, "
       "identified.urdf, report.json, torques.png (and validation_torques.png).");
-  return [args] { return RunIdentify(ResolveRequest(*args), std::cout); };
+  return [args] { return RunIdentify(ReadIdentifyRequest(*args), std::cout); };
 }
 
 }  // namespace motid::app

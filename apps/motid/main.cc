@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "batch_command.h"
 #include "calibrate_command.h"
 #include "common.h"
 #include "convert_command.h"
@@ -14,6 +15,7 @@
 #include "excite_command.h"
 #include "identify_command.h"
 #include "jacobian_command.h"
+#include "motid/core/temporary_files.h"
 #include "optimize_command.h"
 #include "render_command.h"
 #include "version.h"
@@ -23,7 +25,7 @@ namespace {
 
 // The subcommand registry: a new subcommand adds its file and one line here.
 constexpr Subcommand kSubcommands[] = {
-    {"eval", "kinematics and dynamics of a built-in model at one state (q, qd, qdd)",
+    {"eval", "kinematics and dynamics of a model (URDF or built-in) at one state (q, qd, qdd)",
      &AddEvalCommand},
     {"convert", "marker and trajectory files between C3D, TRC, MOT/STO and CSV, by extension",
      &AddConvertCommand},
@@ -41,6 +43,8 @@ constexpr Subcommand kSubcommands[] = {
      &AddExciteCommand},
     {"dynamics", "joint moments, powers and root residuals of a measured trial (force plates)",
      &AddDynamicsCommand},
+    {"batch", "many trials at once on Dask distributed, from a YAML manifest (Python package)",
+     &AddBatchCommand},
 };
 
 void PrintError(std::string_view prefix, std::string_view message) {
@@ -52,7 +56,9 @@ int Main(int argc, char** argv) {
                "motid");
   app.set_version_flag("--version", "motid " + std::string(kVersion));
   app.require_subcommand(1);
-  app.footer("Exit status: 0 success, 1 the computation failed, 2 bad input.");
+  app.footer(
+      "Exit status: 0 success, 1 the computation failed, 2 bad input, 128 + N interrupted by "
+      "signal N.");
 
   struct Registered {
     std::string_view name;
@@ -110,4 +116,9 @@ int Main(int argc, char** argv) {
 }  // namespace
 }  // namespace motid::app
 
-int main(int argc, char** argv) { return motid::app::Main(argc, argv); }
+int main(int argc, char** argv) {
+  // SIGINT/SIGTERM remove the temporary files of unfinished outputs and exit 128 + signal;
+  // SIGPIPE is ignored so that a closed stdout does not lose the files of --out.
+  motid::InstallSignalHandlers();
+  return motid::app::Main(argc, argv);
+}

@@ -18,7 +18,11 @@
 #include "motid/cmtm/data.h"
 #include "motid/cmtm/kinematics.h"
 #include "motid/core/json_writer.h"
+#include "motid/core/progress.h"
 #include "motid/io/csv.h"
+#include "motid/io/number_format.h"
+#include "motid/io/trajectory_file.h"
+#include "motid/model/coordinate_names.h"
 #include "motid/motion/optimize_motion.h"
 #include "motid/spatial/so3.h"
 #include "motid/viz/motion_figures.h"
@@ -32,22 +36,21 @@ constexpr std::string_view kName = "optimize";
 void WriteTrajectoryCsv(const std::filesystem::path& path, const Model& model, const VectorX& times,
                         const MatrixX& q, const MatrixX& qd, const MatrixX& qdd,
                         const MatrixX& tau) {
-  TimeTable table;
-  table.time = times;
-  const int nv = model.nv();
-  table.values.resize(times.size(), 4 * nv);
-  const char* prefixes[] = {"q_", "qd_", "qdd_", "tau_"};
-  const MatrixX* blocks[] = {&q, &qd, &qdd, &tau};
-  for (int b = 0; b < 4; ++b) {
-    for (int c = 0; c < nv; ++c) table.labels.push_back(prefixes[b] + CoordinateName(model, c));
-    table.values.middleCols(b * nv, nv) = *blocks[b];
-  }
-  WriteCsv(path, table);
+  SampledTrajectory trajectory;
+  trajectory.names = CoordinateNames(model);
+  trajectory.time = times;
+  trajectory.q = q;
+  trajectory.qd = qd;
+  trajectory.qdd = qdd;
+  trajectory.tau = tau;
+  WriteTrajectory(path, trajectory);
 }
 
 // Fig. 3 and 4: the end effector and targets of the timed point targets, the torque limits.
-void WritePictures(const OptimizeRequest& req, const VectorX& times, const MatrixX& q,
-                   const MatrixX& tau, const std::filesystem::path& dir) {
+// Returns the names of the torque plots of single joints it wrote.
+std::vector<std::string> WritePictures(const OptimizeRequest& req, const VectorX& times,
+                                       const MatrixX& q, const MatrixX& tau,
+                                       const std::filesystem::path& dir) {
   MotionFigureOptions o;
   o.num_snapshots = req.output.num_snapshots;
   o.end_effector_link = req.output.end_effector_link;
@@ -67,7 +70,7 @@ void WritePictures(const OptimizeRequest& req, const VectorX& times, const Matri
       o.end_effector_offset = t.point.offset;
     }
   }
-  WriteMotionFigures(dir, req.model, times, q, tau, o);
+  return WriteMotionFigures(dir, req.model, times, q, tau, o);
 }
 
 void WriteResults(const OptimizeRequest& req, const OptimizeMotionResult& r,
@@ -82,26 +85,37 @@ void WriteResults(const OptimizeRequest& req, const OptimizeMotionResult& r,
   for (int j = 0; j < model.nv(); ++j) coefficients.labels.push_back(CoordinateName(model, j));
   coefficients.values = c;
   WriteCsv(dir / "coefficients.csv", coefficients);
-  WritePictures(req, r.times, r.q, r.tau, dir);
+  std::string files = "trajectory.csv, coefficients.csv, snapshots.png, ";
+  for (const std::string& plot : WritePictures(req, r.times, r.q, r.tau, dir))
+    files.append(plot).append(", ");
   WriteFileAtomically(dir / "summary.json", summary_json);
-  Progress(kName,
-           "wrote trajectory.csv, coefficients.csv, snapshots.png, torques.png and "
-           "summary.json in " +
-               dir.string());
+  Progress(kName, "wrote " + files + "torques.png and summary.json in " + dir.string());
 }
 
 }  // namespace
 
 int RunOptimize(const OptimizeRequest& req) {
   OptimizeMotionOptions o = req.MotionOptions();
+  ProgressReporter reporter(&std::cerr, StderrProgressOptions(std::string("motid ").append(kName)));
   bool first = true;
   o.progress = [&](const std::string& line) {
-    if (!first) return Progress(kName, line);
+    if (!first) return reporter.Message(line);
     first = false;  // the first line counts the problem
     Progress(kName,
              "model " + req.model_spec + " (nv = " + std::to_string(req.model.nv()) + "), " + line);
   };
+  // progress_every N > 0: a line every N iterations; 0: throttled (about one a second).
+  o.on_iteration = [&](const MotionIteration& it) {
+    const std::string detail = "solve " + std::to_string(it.solve + 1) + "/" +
+                               std::to_string(it.num_solves) + " stage " +
+                               std::to_string(it.stage + 1) + ", cost " + FormatDigits(it.cost, 5);
+    if (req.progress_every <= 0)
+      reporter.Update(it.iteration, 0, "iterations", detail);
+    else if (it.iteration % req.progress_every == 0)
+      reporter.Message("iteration " + std::to_string(it.iteration) + ", " + detail);
+  };
   const OptimizeMotionResult r = OptimizeMotion(req.model, o);
+  reporter.Finish();
   const MotionMeasures& m = r.measures;
 
   std::ostringstream line;
@@ -154,8 +168,7 @@ SubcommandAction AddOptimizeCommand(CLI::App* command) {
   command
       ->add_option("--threads", args->threads,
                    "override solver.threads: threads of the motion problem's evaluation (0: all)")
-      ->type_name("N")
-      ->check(CLI::NonNegativeNumber);
+      ->type_name("N");
   command->footer(
       "The config sets model, trajectory, grid, terms, solver and output; see "
       "docs/apps.md and data/examples/spherical5.yaml.");

@@ -35,7 +35,7 @@ struct OptimizeRequest {
   std::vector<std::vector<double>> bound_scales;
   MotionProblemOptions problem_options;
   MotionSolverOptions step_solver, final_solver;
-  int progress_every = 1;
+  int progress_every = 0;  ///< 0: throttled progress lines; N: a line every N iterations
   OutputSettings output;
   std::string out_dir;
 
@@ -47,8 +47,9 @@ struct OptimizeRequest {
 struct OptimizeArgs {
   CommonOptions common;
   std::string gradient;
-  int max_iterations = -1;
-  int threads = -1;  ///< >= 0: overrides solver.threads (0: all cores)
+  // Overrides of config keys as given (empty: not given), checked by the config layer.
+  std::string max_iterations;  ///< the iteration limit of every solve
+  std::string threads;         ///< solver.threads (0: all cores)
 };
 
 /// Reads and checks the config named by `args` (motid::Error naming file, line and key path).

@@ -13,6 +13,8 @@
 #include <CLI/CLI.hpp>
 
 #include "motid/core/file_extension.h"
+#include "motid/core/format.h"
+#include "motid/core/progress.h"
 #include "motid/io/marker_file.h"
 #include "motid/io/marker_set.h"
 #include "motid/viz/scene.h"
@@ -152,7 +154,19 @@ Request Resolve(const RenderArgs& args) {
       throw Error(what + ": '" + *path + "': unknown marker format '" + LowerCaseExtension(*path) +
                   "' (trc, c3d)");
     r.scene.measured = ReadMarkerFile(*path);
-    if (r.scene.measured->num_frames() == 0) throw Error(what + ": '" + *path + "' has no frames");
+    const MarkerTrajectories& m = *r.scene.measured;
+    if (m.num_frames() == 0) throw Error(what + ": '" + *path + "' has no frames");
+    // A camera cannot frame positions of 1e20 m (its eye and target would coincide in floating
+    // point); such values are not marker positions in any unit.
+    constexpr double kMaxMarkerDistance = 1e6;  // [m]
+    for (int f = 0; f < m.num_frames(); ++f)
+      for (int k = 0; k < m.num_markers(); ++k) {
+        const Vector3 p = m.Position(f, k);
+        if (p.allFinite() && p.lpNorm<Eigen::Infinity>() > kMaxMarkerDistance)
+          throw Error(what + ": '" + *path + "': marker " + m.labels[k] + " at frame " +
+                      std::to_string(f + 1) + " is " + FormatShortest(p.lpNorm<Eigen::Infinity>()) +
+                      " m from the origin, beyond 1e6 m: not a position in any length unit");
+      }
   }
   if (const auto up = settings.Text("lab_up", &what)) {
     if (Config::EnumFromText<bool>(*up, what, {{"z", false}, {"y", true}})) {
@@ -219,10 +233,21 @@ Request Resolve(const RenderArgs& args) {
 }
 
 int Run(const Request& r) {
-  const SceneResult result =
-      r.plot ? PlotTableColumns(*r.plot, std::filesystem::path(r.plot_path).filename().string(),
-                                r.width, r.height, r.output)
-             : RenderScene(r.model, r.scene);
+  if (r.plot) {
+    const SceneResult result =
+        PlotTableColumns(*r.plot, std::filesystem::path(r.plot_path).filename().string(), r.width,
+                         r.height, r.output);
+    Progress(kName, "wrote " + result.written);
+    std::cout << result.line << "\n";
+    return kExitSuccess;
+  }
+  ProgressReporter reporter(&std::cerr, StderrProgressOptions(std::string("motid ").append(kName)));
+  SceneOptions scene = r.scene;
+  scene.frame_progress = [&reporter](long done, long total) {
+    reporter.Update(done, total, "frames");
+  };
+  const SceneResult result = RenderScene(r.model, scene);
+  reporter.Finish();
   Progress(kName, "wrote " + result.written);
   std::cout << result.line << "\n";
   return kExitSuccess;

@@ -20,6 +20,7 @@
 #include "motid/cmtm/kinematics.h"
 #include "motid/io/marker_set.h"
 #include "motid/io/marker_trajectories.h"
+#include "motid/io/number_format.h"
 #include "motid/io/trc.h"
 #include "motid/model/builders.h"
 #include "motid/model/urdf.h"
@@ -54,7 +55,12 @@ TEST_F(AppTest, OptimizeWritesTrajectorySummaryAndPictures) {
   const RunResult r = Run({"optimize", config.string(), "--out", out.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("motid optimize: solve 1/4"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("iteration 1 cost"), std::string::npos) << r.err;
+  // progress_every: 1 gives a line per iteration, costs with 5 significant digits.
+  const std::size_t line = r.err.find("iteration 1, solve 1/4 stage 1, cost ");
+  ASSERT_NE(line, std::string::npos) << r.err;
+  const std::size_t cost = r.err.find("cost ", line) + 5;
+  const std::string digits = r.err.substr(cost, r.err.find('\n', cost) - cost);
+  EXPECT_EQ(FormatDigits(std::stod(digits), 5), digits);
   const YAML::Node s = YAML::LoadFile((out / "summary.json").string());
   for (const char* key :
        {"target_errors_m", "max_abs_tau_over_limit", "min_link_distance_m", "boundary_max_abs_qd",
@@ -74,8 +80,8 @@ TEST_F(AppTest, OptimizeWritesTrajectorySummaryAndPictures) {
   std::string header;
   std::getline(csv, header);
   EXPECT_EQ(header,
-            "time,q_joint1,q_joint2,qd_joint1,qd_joint2,qdd_joint1,qdd_joint2,tau_joint1,"
-            "tau_joint2");
+            "time,q:joint1,q:joint2,qd:joint1,qd:joint2,qdd:joint1,qdd:joint2,tau:joint1,"
+            "tau:joint2");
   const Model model = MakeSerialRevoluteChain(2);
   Data data(model);
   int rows = 0;
@@ -94,6 +100,11 @@ TEST_F(AppTest, OptimizeWritesTrajectorySummaryAndPictures) {
   EXPECT_LT(max_tau_error, 1e-9);
   EXPECT_NEAR(q_at_via, 0.6, 1e-3);
   EXPECT_EQ(s["target_errors_m"].size(), 0u);  // joint targets are not point targets
+  // The last line names every file written.
+  EXPECT_NE(r.err.find("wrote trajectory.csv, coefficients.csv, snapshots.png, torque_joint1.png, "
+                       "torques.png and summary.json in "),
+            std::string::npos)
+      << r.err;
   for (const char* png : {"snapshots.png", "torques.png", "torque_joint1.png"}) {
     const std::string bytes = ReadFile(out / png);
     EXPECT_EQ(bytes.substr(1, 3), "PNG") << png;

@@ -1,5 +1,6 @@
 // The storage files and the summary of `motid dynamics`, read back.
 #include "motid/dynamics/dynamics_report.h"
+#include "motid/dynamics/dynamics_summary.h"
 
 #include <sstream>
 
@@ -53,7 +54,7 @@ TEST(DynamicsReport, SummaryNamesTheInputsAndCountsTheFrames) {
   std::ostringstream text;
   JsonWriter json(&text);
   json.BeginObject();
-  WriteDynamicsSummaryMembers(request, report, 0.5, &json);
+  WriteDynamicsSummary(request, report, 0.5, &json);
   json.EndObject();
   const std::string s = text.str();
   EXPECT_NE(s.find("\"external_loads\": \"none\""), std::string::npos) << s;

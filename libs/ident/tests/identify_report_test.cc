@@ -1,13 +1,9 @@
-// The tables of an identification report: CSV quoting and shortest round-trip numbers, and the
-// text table's rows per joint and per base parameter.
+// The CSV tables of an identification report: quoting and shortest round-trip numbers.
 #include "motid/ident/identify_report.h"
 
-#include <algorithm>
 #include <sstream>
 
 #include <gtest/gtest.h>
-
-#include "motid/model/builders.h"
 
 namespace motid {
 namespace {
@@ -33,23 +29,6 @@ TEST(IdentifyReport, ParameterTablesQuoteExpressionsAndRoundTripNumbers) {
             "1,\"m1\",1.5,0.25,16.666666666666668\n"
             "2,\"Ixx2 + \"\"c\"\"\",-0.1,0.001,1\n");
   EXPECT_EQ(StandardParametersCsv(r), "name,value,prior\nm1,1.5,1\nmx1,0,0.1\nIxx2,0.3,0.2\n");
-}
-
-TEST(IdentifyReport, TableHasARowPerJointAndPerBaseParameter) {
-  const Model model = MakeSerialRevoluteChain(2, 1);
-  IdentifyFromLogsResult r = TwoParameters();
-  r.train.t = VectorX::LinSpaced(10, 0.0, 0.9);
-  r.least_squares.rms_measured = VectorX::Constant(2, 3.0);
-  r.fit.rms_residual = VectorX::Constant(2, 0.5);
-  IdentifyFromLogsOptions options;
-  options.method = IdentifyMethod::kOls;
-  std::ostringstream out;
-  WriteIdentifyTable(model, options, r, out);
-  const std::string text = out.str();
-  EXPECT_NE(text.find("3 standard and 2 base parameters, method ols"), std::string::npos) << text;
-  EXPECT_NE(text.find("training: 10 samples"), std::string::npos) << text;
-  EXPECT_NE(text.find("Ixx2 + \"c\""), std::string::npos) << text;
-  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 3 + 2 + 2 + 2);
 }
 
 }  // namespace

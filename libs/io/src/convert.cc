@@ -15,6 +15,13 @@ namespace motid {
 
 namespace {
 
+// A CSV whose first column is not labelled as time is not read with that column as the time.
+CsvOptions TimedCsv() {
+  CsvOptions o;
+  o.require_time_column = true;
+  return o;
+}
+
 // The force plates of a C3D file in the layout of OpenSim's ground-reaction files: per plate
 // f<k>_1..3 (N), p<k>_1..3 and m<k>_1..3 in the C3D's own length unit unless options.units says.
 ConvertResult ConvertForces(const std::string& in, const std::string& out,
@@ -122,11 +129,13 @@ ConvertResult ConvertFile(const std::filesystem::path& in_path,
   if (out_ext != ".trc" && out_ext != ".csv" && out_ext != ".mot" && out_ext != ".sto")
     throw Error(out + ": unknown output format '" + out_ext + "' (trc, csv, mot, sto)");
   if (!std::filesystem::exists(in_path)) throw Error(in + ": no such file");
+  if (options.prepare_output_folder && !out_path.parent_path().empty())
+    options.prepare_output_folder(out_path.parent_path());
 
   // Markers: C3D or TRC in, TRC or CSV out; a CSV of <label>_x/_y/_z columns to TRC.
   if (markers_in || (in_ext == ".csv" && out_ext == ".trc")) {
     const MarkerTrajectories m =
-        markers_in ? ReadMarkerFile(in) : MarkersFromTable(ReadCsv(in), in);
+        markers_in ? ReadMarkerFile(in) : MarkersFromTable(ReadCsv(in, TimedCsv()), in);
     const LengthUnit unit = options.units.value_or(m.source_units);
     if (out_ext == ".trc") {
       TrcWriteOptions o;
@@ -144,7 +153,7 @@ ConvertResult ConvertFile(const std::filesystem::path& in_path,
   }
   // Tables: .mot/.sto <-> .csv, with optional angle conversion.
   if (out_ext == ".trc") throw Error(in + ": a joint table does not convert to trc");
-  TimeTable t = table_in ? ReadOpenSimTable(in) : ReadCsv(in);
+  TimeTable t = table_in ? ReadOpenSimTable(in) : ReadCsv(in, TimedCsv());
   if (options.angles) ConvertAngles(&t, *options.angles, AngularLabels(t));
   if (out_ext == ".csv") {
     CsvOptions o;

@@ -14,6 +14,7 @@
 
 #include "motid/core/error.h"
 #include "osim_internal.h"
+#include "urdf_internal.h"
 
 namespace motid {
 
@@ -108,6 +109,7 @@ Joint Simplified(const CoupledJoint& j, int n) {
       return j;
     }
   }
+  if (moving < 0) return j;  // the coordinate drives no axis: keep the joint as it is
   if (moving < 3) return RevoluteJoint{j.axes[moving].axis};
   return PrismaticJoint{j.axes[moving].axis};
 }
@@ -325,6 +327,10 @@ class Reader {
       const char* name = c->Attribute("name");
       if (name == nullptr) throw Error(doc_.At(c) + ": coordinate without a name");
       oc.name = name;
+      // Axes list their coordinates separated by blanks: a name with a blank or empty could
+      // not be named there (and would not read back from a written model).
+      if (oc.name.empty() || oc.name.find_first_of(" \t\r\n") != std::string::npos)
+        throw Error(doc_.At(c) + ": coordinate name '" + oc.name + "' is empty or holds a blank");
       oc.default_value = doc_.Number(c, "default_value", 0.0);
       const std::vector<double> r = doc_.Numbers(c, "range", -1);
       if (r.size() == 2) oc.range_min = r[0], oc.range_max = r[1];
@@ -607,6 +613,7 @@ class Reader {
 }  // namespace
 
 OsimModel ParseOsim(const std::string& xml, const std::string& display_name) {
+  internal::CheckXmlEncoding(xml, display_name, "an .osim file");
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
   if (doc.Error())

@@ -140,7 +140,15 @@ OptimizeMotionResult OptimizeMotion(const Model& model, const OptimizeMotionOpti
         (index + 1 < num ? " (continuation step)" : " (final bounds)"));
   };
   const auto progress = [&](int stage, int iteration, double cost) {
-    if (options.progress_every > 0 && iteration % options.progress_every == 0) {
+    if (options.on_iteration) {
+      MotionIteration it;
+      it.solve = solve;
+      it.num_solves = num_solves;
+      it.stage = stage;
+      it.iteration = iteration;
+      it.cost = cost;
+      options.on_iteration(it);
+    } else if (options.progress_every > 0 && iteration % options.progress_every == 0) {
       std::ostringstream line;
       line << "solve " << solve + 1 << "/" << num_solves << " stage " << stage + 1 << " iteration "
            << iteration << " cost " << std::setprecision(6) << cost;
@@ -229,6 +237,9 @@ void WriteMotionSummaryMembers(const OptimizeMotionOptions& options,
     json.Member("cost", solve.final_cost);
     json.Key("converged");
     json.Bool(solve.converged);
+    json.Key("iteration_cap_reached");
+    json.Bool(solve.iteration_cap_reached);
+    json.Member("stopped", solve.message);
     json.Member("wall_time_s", solve.wall_time_s);
     json.EndObject();
   }

@@ -32,7 +32,9 @@ void WriteColumnPlots(const std::string& path_png, const VectorX& time,
       panel.series.push_back(std::move(s));
     }
     panel.options.title = options.panel_titles[j];
+    // units: the caller's x_label, "quantity [unit]" (default "time [s]")
     panel.options.x_label = options.x_label;
+    // units: the caller's y_labels, "quantity [unit]" (e.g. JointQuantityLabel())
     panel.options.y_label = options.y_labels[options.y_labels.size() == 1 ? 0 : j];
     panel.options.width = options.width;
     panel.options.height = options.height;

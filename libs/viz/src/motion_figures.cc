@@ -12,8 +12,11 @@
 
 namespace motid {
 
-void WriteMotionFigures(const std::filesystem::path& dir, const Model& model, const VectorX& times,
-                        const MatrixX& q, const MatrixX& tau, const MotionFigureOptions& options) {
+std::vector<std::string> WriteMotionFigures(const std::filesystem::path& dir, const Model& model,
+                                            const VectorX& times, const MatrixX& q,
+                                            const MatrixX& tau,
+                                            const MotionFigureOptions& options) {
+  std::vector<std::string> joint_plots;
   const Eigen::Index K = times.size();
   // Fig. 3: snapshots, the end-effector path and the targets.
   const int ee = options.end_effector_link >= 0 ? options.end_effector_link : model.num_links() - 1;
@@ -22,8 +25,12 @@ void WriteMotionFigures(const std::filesystem::path& dir, const Model& model, co
   std::vector<VectorX> all(K), snapshots;
   for (Eigen::Index k = 0; k < K; ++k) all[k] = q.row(k).transpose();
   const int n = options.num_snapshots;
-  for (int i = 0; i < n; ++i)
-    snapshots.push_back(all[static_cast<size_t>(std::lround(double(i) * (K - 1) / (n - 1)))]);
+  SnapshotOptions so;
+  for (int i = 0; i < n; ++i) {
+    const auto k = static_cast<Eigen::Index>(std::lround(double(i) * (K - 1) / (n - 1)));
+    snapshots.push_back(all[static_cast<size_t>(k)]);
+    so.times.push_back(times[k]);
+  }
   std::vector<Vector3> path;
   Data data(model);
   for (Eigen::Index k = 0; k < K; k += std::max<Eigen::Index>(1, K / 400)) {
@@ -33,8 +40,8 @@ void WriteMotionFigures(const std::filesystem::path& dir, const Model& model, co
   BoundingBox box = LinkOriginsBox(model, snapshots);
   for (const Vector3& p : targets) box.Extend(p);
   const Camera camera = FrameBox(box, options.framing);
-  SnapshotOptions so;
   so.render.draw_ground = false;
+  so.render.title = "motion snapshots, end-effector path and targets";
   Image image;
   RenderMotionSnapshots(model, snapshots, path, targets, camera, so, &image);
   WritePng((dir / "snapshots.png").string(), image);
@@ -71,12 +78,13 @@ void WriteMotionFigures(const std::filesystem::path& dir, const Model& model, co
       panel.options.reference_lines.push_back({-limit, "-limit"});
     }
     if (std::find(joints.begin(), joints.end(), i) != joints.end()) {
-      WritePlot((dir / ("torque_" + link.joint_name + ".png")).string(), panel.series,
-                panel.options);
+      joint_plots.push_back("torque_" + link.joint_name + ".png");
+      WritePlot((dir / joint_plots.back()).string(), panel.series, panel.options);
     }
     panels.push_back(std::move(panel));
   }
   WritePlotGrid((dir / "torques.png").string(), panels, 2, "joint torques");
+  return joint_plots;
 }
 
 }  // namespace motid

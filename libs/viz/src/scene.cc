@@ -112,7 +112,11 @@ TimeTable ReadTableFile(const std::string& path, const std::string& what) {
   if (!std::filesystem::is_regular_file(path, ec))
     throw Error(what + ": '" + path + "': no such file");
   const std::string ext = LowerCaseExtension(path);
-  if (ext == ".csv") return ReadCsv(path);
+  if (ext == ".csv") {
+    CsvOptions o;
+    o.require_time_column = true;  // a first column not labelled as time is not read as time
+    return ReadCsv(path, o);
+  }
   if (ext == ".mot" || ext == ".sto") return ReadOpenSimTable(path);
   throw Error(what + ": '" + path + "': unknown table format '" + ext + "' (csv, mot, sto)");
 }
@@ -183,8 +187,10 @@ SceneResult PlotTableColumns(const TimeTable& t, const std::string& title, int w
   }
   PlotOptions o;
   o.title = title;
-  o.x_label = t.time_label == "time" ? "time [s]" : t.time_label;
-  o.y_label = t.in_degrees ? "value (angles in deg)" : "value";
+  o.x_label =
+      t.time_label == "time" ? AxisLabel("time", "s") : AxisLabel(t.time_label, "the file's units");
+  o.y_label =
+      AxisLabel("value", t.in_degrees ? "the file's units, angles in deg" : "the file's units");
   o.width = width;
   o.height = height;
   WritePlot(output, series, o);
@@ -265,6 +271,7 @@ SceneResult RenderScene(const Model& model, const SceneOptions& r) {
     RenderModel(model, data, scenes[k].model_markers, scenes[k].measured_markers, camera, o,
                 &image);
     writer.Write(image);
+    if (r.frame_progress) r.frame_progress(static_cast<long>(k + 1), static_cast<long>(qs.size()));
   }
   writer.Close();
   return {writer.Describe(), writer.output_path() + " " + size + " " +

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -33,6 +34,9 @@ struct ConvertOptions {
   /// Set: convert the force plates of a .c3d file (to .sto, .mot or .csv) instead of its markers.
   std::optional<ForcePlatePoint> forces;
   double cop_threshold = 0.0;  ///< [N], with forces: no load at or below this normal force
+  /// When set, called with the folder of `out` (if it names one) once the formats are known and
+  /// `in` exists, before anything is read: e.g. to create it or reject an unwritable one.
+  std::function<void(const std::filesystem::path&)> prepare_output_folder;
 
   /// False (with the reason in `why`) for a negative or non-finite cop_threshold.
   bool IsValid(std::string* why) const;

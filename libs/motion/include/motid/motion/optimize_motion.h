@@ -22,6 +22,15 @@ struct MotionWaypoint {
   VectorX q;  ///< nv
 };
 
+/// One iteration of a solve of OptimizeMotion(), for its progress.
+struct MotionIteration {
+  int solve = 0;       ///< index of the solve (continuation steps, then the final bounds)
+  int num_solves = 1;  ///< the number of solves
+  int stage = 0;       ///< penalty stage within the solve, from 0
+  int iteration = 0;   ///< iteration within the stage
+  double cost = 0.0;
+};
+
 /// Choices for OptimizeMotion().
 struct OptimizeMotionOptions {
   BSplineOptions spline;
@@ -38,6 +47,9 @@ struct OptimizeMotionOptions {
   /// Receives the progress lines ("solve 1/3 on 101 samples (continuation step)", ...); may be
   /// empty. Called from the thread that calls OptimizeMotion().
   std::function<void(const std::string&)> progress;
+  /// When set, receives every iteration instead of the iteration lines of `progress` (which
+  /// still gets the others); called from the thread that calls OptimizeMotion().
+  std::function<void(const MotionIteration&)> on_iteration;
 
   /// False (with the reason in `why`) for steps that are not finite and positive, waypoints of
   /// the wrong size or out of time order.

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "motid/model/model.h"
@@ -22,8 +23,11 @@ struct MotionFigureOptions {
 };
 
 /// Writes snapshots.png, torques.png (every moving joint) and torque_<joint>.png (the chosen
-/// joints) into `dir`, for the motion q (K x nv) with torques tau (K x nv) at `times` (K).
-void WriteMotionFigures(const std::filesystem::path& dir, const Model& model, const VectorX& times,
-                        const MatrixX& q, const MatrixX& tau, const MotionFigureOptions& options);
+/// joints) into `dir`, for the motion q (K x nv) with torques tau (K x nv) at `times` (K). The
+/// snapshots carry a title and the time of each. Returns the names of the torque_<joint>.png
+/// files it wrote.
+std::vector<std::string> WriteMotionFigures(const std::filesystem::path& dir, const Model& model,
+                                            const VectorX& times, const MatrixX& q,
+                                            const MatrixX& tau, const MotionFigureOptions& options);
 
 }  // namespace motid

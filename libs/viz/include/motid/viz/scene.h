@@ -2,6 +2,7 @@
 // (what `motid render` draws), and plots of the columns of a table over time.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -56,6 +57,8 @@ struct SceneOptions {
   std::optional<double> fps;  ///< default: the rate of the trajectory
   bool ground_auto = true, ground_off = false;
   double ground = 0.0;  ///< [m], with ground_auto false
+  /// Video only: called after each frame written with the frames done and their total.
+  std::function<void(long done, long total)> frame_progress;
 
   /// True when `output` names a video or image sequence rather than a .png.
   bool video() const;
