@@ -1,11 +1,7 @@
 #include "identify_command.h"
 
-#include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
-#include <cstring>
-#include <fstream>
+#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -16,20 +12,15 @@
 #include <Eigen/LU>
 
 #include "motid/core/json_writer.h"
-#include "motid/ident/base_parameters.h"
-#include "motid/ident/consistent.h"
-#include "motid/ident/estimation.h"
+#include "motid/ident/identify_report.h"
 #include "motid/ident/identify_summary.h"
-#include "motid/ident/signal.h"
-#include "motid/io/csv.h"
 #include "motid/io/number_format.h"
 #include "motid/model/coordinate_names.h"
 #include "motid/model/osim.h"
 #include "motid/model/urdf.h"
 #include "motid/viz/axis_labels.h"
-#include "motid/viz/plot.h"
+#include "motid/viz/column_plots.h"
 #include "parameters_config.h"
-#include "version.h"
 
 namespace motid::app {
 namespace {
@@ -37,66 +28,41 @@ namespace {
 namespace fs = std::filesystem;
 constexpr std::string_view kName = "identify";
 
-// ---- results ----
-
-std::string Csv(double x) { return FormatShortest(x); }
-
-std::string Quote(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
+// Measured (solid) and predicted (dashed, sample-major) torques, one panel per joint.
 void WriteTorquePlot(const fs::path& path, const std::string& title, const ProcessedLogs& d,
                      const VectorX& predicted, const std::vector<std::string>& joints,
                      const Model& robot) {
   const int nv = static_cast<int>(joints.size());
-  std::vector<PlotPanel> panels;
-  // At most ~2000 points per curve keep the picture readable.
-  const Eigen::Index n = d.t.size();
-  const Eigen::Index step = std::max<Eigen::Index>(1, n / 2000);
-  for (int j = 0; j < nv; ++j) {
-    PlotPanel panel;
-    PlotSeries measured, model;
-    measured.label = "measured";
-    model.label = "predicted";
-    model.style = LineStyle::kDashed;
-    measured.line_width = model.line_width = 1.5;
-    for (Eigen::Index k = 0; k < n; k += step) {
-      measured.x.push_back(d.t[k]);
-      model.x.push_back(d.t[k]);
-      measured.y.push_back(d.tau(k, j));
-      model.y.push_back(predicted[k * nv + j]);
-    }
-    panel.series = {measured, model};
-    panel.options.title = joints[j];
-    panel.options.x_label = AxisLabel("time", "s");
-    panel.options.y_label = JointQuantityLabel(robot, j, JointQuantity::kTorque);
-    panel.options.width = 600;
-    panel.options.height = 300;
-    panels.push_back(panel);
-  }
-  WritePlotGrid(path.string(), panels, nv > 4 ? 2 : 1, title);
+  ColumnCurves measured, model;
+  measured.label = "measured";
+  measured.values = d.tau;
+  model.label = "predicted";
+  model.values =
+      Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+          predicted.data(), d.t.size(), nv);
+  model.style = LineStyle::kDashed;
+  measured.line_width = model.line_width = 1.5;
+  ColumnPlotOptions o;
+  o.title = title;
+  o.panel_titles = joints;
+  o.x_label = AxisLabel("time", "s");
+  for (int j = 0; j < nv; ++j)
+    o.y_labels.push_back(JointQuantityLabel(robot, j, JointQuantity::kTorque));
+  o.width = 600;
+  o.height = 300;
+  o.columns = nv > 4 ? 2 : 1;
+  o.max_points = 2000;  // per curve, to keep the picture readable
+  WriteColumnPlots(path.string(), d.t, {measured, model}, o);
 }
 
 }  // namespace
 
-IdentifyFromLogsOptions IdentifyOptions(const IdentifyRequest& request) {
-  IdentifyFromLogsOptions options;
-  options.transmission = request.transmission;
-  options.processing = request.processing;
-  options.regressor = request.regressor;
-  options.method = request.method;
-  options.prior_weight = request.prior_weight;
-  options.condition_warning = request.condition_warning;
-  options.validation_fraction = request.validation_fraction;
-  return options;
-}
+IdentifyFromLogsOptions IdentifyOptions(const IdentifyRequest& request) { return request.options; }
 
 IdentifyFromLogsResult Identify(const IdentifyRequest& request,
                                 const std::function<void(const std::string&)>& progress) {
   const Model& model = request.model;
-  IdentifyFromLogsOptions options = IdentifyOptions(request);
+  IdentifyFromLogsOptions options = request.options;
   const std::string model_line = "model " + request.model_path.string() + " (" +
                                  std::to_string(model.num_links()) +
                                  " links, nv = " + std::to_string(model.nv()) + "): ";
@@ -117,42 +83,34 @@ int RunIdentify(const IdentifyRequest& request, std::ostream& out) {
   const std::vector<std::string> joints = CoordinateNames(model);
   const IdentifyFromLogsResult id =
       Identify(request, [](const std::string& line) { Progress(kName, line); });
-  const ProcessedLogs &train = id.train, &valid = id.validation;
-  const bool has_validation = id.has_validation;
-  const BaseParameters& base = id.base;
   const LeastSquaresResult& ls = id.least_squares;
-  const ConsistentResult& consistent = id.consistent;
-  const IdentificationFit &fit = id.fit, &fit_valid = id.validation_fit;
-  const VectorX &beta = id.beta, &prior = id.prior;
-  const int p = id.num_standard_parameters, r = base.rank();
-  const char* method_name = IdentifyMethodName(request.method);
-  // ---- report ----
+  const int r = id.base.rank();
   std::ostringstream json_text;
   {
     JsonWriter json(&json_text);
     json.BeginObject();
-    json.Member("command", kName);
-    json.Member("version", kVersion);
-    WriteIdentifySummary(model, request.model_path.string(), IdentifyOptions(request), id, &json);
+    WriteCommandMembers(kName, &json);
+    WriteIdentifySummary(model, request.model_path.string(), request.options, id, &json);
     json.EndObject();
   }
 
   // ---- summary on stdout ----
-  out << "model " << model.name() << ": nv = " << nv << ", " << p << " standard and " << r
-      << " base parameters, method " << method_name << "\n";
-  out << "training: " << train.t.size() << " samples; condition number "
+  out << "model " << model.name() << ": nv = " << nv << ", " << id.num_standard_parameters
+      << " standard and " << r << " base parameters, method "
+      << IdentifyMethodName(request.options.method) << "\n";
+  out << "training: " << id.train.t.size() << " samples; condition number "
       << FormatDigits(ls.condition_number, 4) << "; relative error "
-      << FormatDigits(fit.relative_error, 4) << "\n";
+      << FormatDigits(id.fit.relative_error, 4) << "\n";
   bool any_translation = false;
   for (int j = 0; j < nv; ++j) any_translation = any_translation || IsTranslation(model, j);
   const std::string unit = any_translation ? "N m or N" : "N m";
   std::vector<TableColumn> columns = {{"rms tau", unit, 4}, {"rms residual", unit, 4}};
-  if (has_validation) columns.push_back({"validation rms", unit, 4});
+  if (id.has_validation) columns.push_back({"validation rms", unit, 4});
   MatrixX rms(nv, static_cast<Eigen::Index>(columns.size()));
   for (int j = 0; j < nv; ++j) {
     rms(j, 0) = ls.rms_measured[j];
-    rms(j, 1) = fit.rms_residual[j];
-    if (has_validation) rms(j, 2) = fit_valid.rms_residual[j];
+    rms(j, 1) = id.fit.rms_residual[j];
+    if (id.has_validation) rms(j, 2) = id.validation_fit.rms_residual[j];
   }
   out << FormatTable("joint", joints, columns, rms);
   out << "\nbase parameters (SI units: kg, kg m, kg m^2; friction N m s/rad and N m; rotor inertia "
@@ -160,24 +118,15 @@ int RunIdentify(const IdentifyRequest& request, std::ostream& out) {
   out << std::setw(5) << "index" << std::setw(12) << "value" << std::setw(11) << "sigma [%]"
       << "  combination\n";
   for (int k = 0; k < r; ++k)
-    out << std::setw(5) << k + 1 << std::setw(12) << FormatDigits(beta[k], 5) << std::setw(11)
-        << FormatDigits(ls.relative_std_percent[k], 3) << "  " << base.expressions[k] << "\n";
+    out << std::setw(5) << k + 1 << std::setw(12) << FormatDigits(id.beta[k], 5) << std::setw(11)
+        << FormatDigits(ls.relative_std_percent[k], 3) << "  " << id.base.expressions[k] << "\n";
   out.flush();
   if (!out) throw std::runtime_error("cannot write the report to standard output");
 
   if (!request.out_dir.empty()) {
     const fs::path dir(request.out_dir);
-    std::ostringstream b;
-    b << "index,expression,value,std_dev,relative_std_percent\n";
-    for (int k = 0; k < r; ++k)
-      b << k + 1 << "," << Quote(base.expressions[k]) << "," << Csv(beta[k]) << ","
-        << Csv(ls.std_dev[k]) << "," << Csv(ls.relative_std_percent[k]) << "\n";
-    WriteFileAtomically(dir / "base_parameters.csv", b.str());
-    std::ostringstream s;
-    s << "name,value,prior\n";
-    for (int c = 0; c < p; ++c)
-      s << base.standard_names[c] << "," << Csv(consistent.phi[c]) << "," << Csv(prior[c]) << "\n";
-    WriteFileAtomically(dir / "standard_parameters.csv", s.str());
+    WriteFileAtomically(dir / "base_parameters.csv", BaseParametersCsv(id));
+    WriteFileAtomically(dir / "standard_parameters.csv", StandardParametersCsv(id));
     // A model with coupled joints (OpenSim's) is written as .osim, which holds them.
     const bool coupled = std::any_of(model.links().begin(), model.links().end(), [](const Link& l) {
       return std::holds_alternative<CoupledJoint>(l.joint);
@@ -185,7 +134,7 @@ int RunIdentify(const IdentifyRequest& request, std::ostream& out) {
     const std::string identified = coupled ? "identified.osim" : "identified.urdf";
     try {
       OsimModel written;
-      written.model = ModelWithParameters(model, consistent.phi);
+      written.model = ModelWithParameters(model, id.consistent.phi);
       if (coupled)
         WriteOsim(written, dir / identified);
       else
@@ -195,19 +144,19 @@ int RunIdentify(const IdentifyRequest& request, std::ostream& out) {
     }
     WriteFileAtomically(dir / "report.json", json_text.str());
     try {
-      WriteTorquePlot(dir / "torques.png", "training: measured and predicted torques", train,
-                      fit.predicted, joints, model);
-      if (has_validation)
+      WriteTorquePlot(dir / "torques.png", "training: measured and predicted torques", id.train,
+                      id.fit.predicted, joints, model);
+      if (id.has_validation)
         WriteTorquePlot(dir / "validation_torques.png",
-                        "validation: measured and predicted torques", valid, fit_valid.predicted,
-                        joints, model);
+                        "validation: measured and predicted torques", id.validation,
+                        id.validation_fit.predicted, joints, model);
     } catch (const Error& e) {
       throw std::runtime_error(e.what());
     }
     Progress(kName, "wrote " + dir.string() +
                         "/{base_parameters.csv, standard_parameters.csv, identified.urdf, "
                         "report.json, torques.png" +
-                        (has_validation ? std::string(", validation_torques.png}") : "}"));
+                        (id.has_validation ? std::string(", validation_torques.png}") : "}"));
   }
   return kExitSuccess;
 }
@@ -286,15 +235,16 @@ IdentifyRequest ReadIdentifyRequest(const IdentifyArgs& args) {
   if (root["validation"])
     request.validation = ReadDataSection(in, root["validation"], "validation");
   if (root["validation_fraction"]) {
-    request.validation_fraction = in.Number(root["validation_fraction"], "validation_fraction");
-    if (!(request.validation_fraction >= 0.0 && request.validation_fraction < 1.0))
+    request.options.validation_fraction =
+        in.Number(root["validation_fraction"], "validation_fraction");
+    if (!(request.options.validation_fraction >= 0.0 && request.options.validation_fraction < 1.0))
       throw Error(in.Where(root["validation_fraction"], "validation_fraction") +
                   ": must lie in [0, 1)");
   }
 
   if (const YAML::Node t = root["transmission"]) {
     config.Keys(t, "transmission", {"gear_ratios", "couplings", "position_offsets", "motor_terms"});
-    IdentifyTransmission& tr = request.transmission;
+    IdentifyTransmission& tr = request.options.transmission;
     tr.enabled = true;
     tr.R = MatrixX::Identity(nv, nv);
     tr.offsets = VectorX::Zero(nv);
@@ -332,7 +282,7 @@ IdentifyRequest ReadIdentifyRequest(const IdentifyArgs& args) {
     config.Keys(pr, "processing",
                 {"resample_hz", "time_range", "lowpass_hz", "filter_torques", "filter_order",
                  "trim", "decimate"});
-    IdentifyProcessing& p = request.processing;
+    IdentifyProcessing& p = request.options.processing;
     if (pr["resample_hz"])
       p.resample_hz = in.NonNegative(pr["resample_hz"], "processing.resample_hz");
     if (pr["time_range"]) {
@@ -352,20 +302,21 @@ IdentifyRequest ReadIdentifyRequest(const IdentifyArgs& args) {
     if (pr["decimate"]) p.decimate = in.Integer(pr["decimate"], "processing.decimate", 1, 100000);
   }
 
-  if (const YAML::Node pa = root["parameters"]) ReadRegressorParameters(in, pa, &request.regressor);
+  if (const YAML::Node pa = root["parameters"])
+    ReadRegressorParameters(in, pa, &request.options.regressor);
   if (args.method_option && *args.method_option) {
-    request.method = ParseMethod(args.method, "--method");
+    request.options.method = ParseMethod(args.method, "--method");
   } else if (root["method"]) {
-    request.method =
+    request.options.method =
         ParseMethod(in.String(root["method"], "method"), in.Where(root["method"], "method"));
   }
   if (root["prior_weight"]) {
-    request.prior_weight = in.Number(root["prior_weight"], "prior_weight");
-    if (!(request.prior_weight >= 0.0))
+    request.options.prior_weight = in.Number(root["prior_weight"], "prior_weight");
+    if (!(request.options.prior_weight >= 0.0))
       throw Error(in.Where(root["prior_weight"], "prior_weight") + ": must be >= 0");
   }
   if (root["condition_warning"])
-    request.condition_warning = in.Number(root["condition_warning"], "condition_warning");
+    request.options.condition_warning = in.Number(root["condition_warning"], "condition_warning");
 
   request.out_dir = args.common.out_dir;
   if (!request.out_dir.empty()) PrepareOutputDirectory(request.out_dir, "--out");

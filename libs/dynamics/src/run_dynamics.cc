@@ -6,6 +6,7 @@
 
 #include "motid/cmtm/kinematics.h"
 #include "motid/core/error.h"
+#include "motid/core/file_extension.h"
 #include "motid/dynamics/external_loads.h"
 #include "motid/dynamics/plate_loads.h"
 #include "motid/io/c3d.h"
@@ -16,12 +17,6 @@
 
 namespace motid {
 namespace {
-
-std::string LowerExtension(const std::filesystem::path& p) {
-  std::string e = p.extension().string();
-  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return e;
-}
 
 // A motid trajectory file (trajectory_file.h: q:, qd:, qdd:, tau: columns) as a coordinates
 // table: its q columns under the coordinates' names; a table without such columns as it is.
@@ -45,7 +40,7 @@ TimeTable QColumns(const TimeTable& table) {
 }
 
 TimeTable ReadCoordinates(const std::filesystem::path& path) {
-  const std::string ext = LowerExtension(path);
+  const std::string ext = LowerCaseExtension(path);
   if (ext == ".mot" || ext == ".sto") return ReadOpenSimTable(path);
   if (ext == ".csv") return QColumns(ReadCsv(path));
   throw Error(path.string() + ": coordinates must be a .mot, .sto or .csv file");

@@ -1,0 +1,15 @@
+// The tables of `motid dynamics`: the generalized forces, joint powers and root residuals as
+// OpenSim storage files (the JSON summary is dynamics_summary.h).
+#pragma once
+
+#include <filesystem>
+
+#include "motid/dynamics/run_dynamics.h"
+
+namespace motid {
+
+/// Writes inverse_dynamics.sto, joint_powers.sto and residuals.sto of `result` into `dir`
+/// (atomically).
+void WriteDynamicsTables(const std::filesystem::path& dir, const TrialDynamicsResult& result);
+
+}  // namespace motid
