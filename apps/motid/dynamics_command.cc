@@ -14,6 +14,7 @@
 #include "dynamics_config.h"
 #include "motid/core/atomic_file.h"
 #include "motid/core/json_writer.h"
+#include "motid/dynamics/residual_reduction_report.h"
 #include "motid/io/opensim_table.h"
 #include "motid/viz/plot.h"
 
@@ -68,6 +69,35 @@ PlotOptions Options(std::string title, std::string y_label) {
   return o;
 }
 
+// The corrected coordinates, the residuals after the correction and their plot before/after.
+void WriteReductionOutputs(const fs::path& out, const TrialDynamicsResult& r,
+                           const ResidualReductionResult& red) {
+  std::vector<std::string> labels = {"residual_fx", "residual_fy", "residual_fz",
+                                     "residual_mx", "residual_my", "residual_mz"};
+  MatrixX residuals(r.time.size(), 6);
+  residuals << red.force_after, red.moment_after;
+  WriteOpenSimTable(out / "residuals_reduced.sto",
+                    Table("Root Residuals after reduction", r.time, labels, residuals));
+  WriteOpenSimTable(out / "coordinates_reduced.sto", Table("Coordinates after residual reduction",
+                                                           r.time, r.coordinate_names, red.q));
+  const std::vector<double> t(r.time.data(), r.time.data() + r.time.size());
+  std::vector<PlotPanel> panels(6);
+  const char* axes[3] = {"x", "y", "z"};
+  for (int k = 0; k < 6; ++k) {
+    const bool f = k < 3;
+    const Eigen::MatrixX3d& before = f ? red.force_before : red.moment_before;
+    const Eigen::MatrixX3d& after = f ? red.force_after : red.moment_after;
+    panels[k].series.push_back(Series("before", t, Column(before, k % 3)));
+    panels[k].series.push_back(Series("after", t, Column(after, k % 3)));
+    panels[k].options =
+        Options(std::string(f ? "F" : "M").append(axes[k % 3]), f ? "force [N]" : "moment [N m]");
+    panels[k].options.width = 420;
+    panels[k].options.height = 280;
+  }
+  WritePlotGrid((out / "residuals_reduced.png").string(), panels, 3,
+                "Root residuals before and after reduction (world axes)");
+}
+
 void WriteOutputs(const fs::path& out, const DynamicsConfig& config, const DynamicsReport& report,
                   double wall_time) {
   const TrialDynamicsResult& r = report.result;
@@ -111,6 +141,7 @@ void WriteOutputs(const fs::path& out, const DynamicsConfig& config, const Dynam
   residual_panels[1].options = Options("Residual moment at the root", "moment [N m]");
   WritePlotGrid((out / "residuals.png").string(), residual_panels, 2,
                 "Root residuals (world axes)");
+  if (report.reduction) WriteReductionOutputs(out, r, *report.reduction);
 
   std::ostringstream s;
   JsonWriter j(&s);
@@ -131,8 +162,12 @@ void WriteOutputs(const fs::path& out, const DynamicsConfig& config, const Dynam
   j.Member("frames", static_cast<int>(r.time.size()));
   j.Member("start_time_s", r.time.size() > 0 ? r.time[0] : 0.0);
   j.Member("end_time_s", r.time.size() > 0 ? r.time[r.time.size() - 1] : 0.0);
-  j.Member("residual_force_rms_n", report.residual_force_rms);
-  j.Member("residual_moment_rms_nm", report.residual_moment_rms);
+  if (report.reduction) {
+    WriteReductionSummary(*report.reduction, r.coordinate_names, r.rotational, &j);
+  } else {
+    j.Member("residual_force_rms_n", report.residual_force_rms);
+    j.Member("residual_moment_rms_nm", report.residual_moment_rms);
+  }
   j.Member("residual_force_peak_n", report.residual_force_peak);
   j.Member("residual_moment_peak_nm", report.residual_moment_peak);
   j.Key("missing_coordinates");
@@ -190,6 +225,15 @@ int Run(const DynamicsArgs& args) {
        << report.residual_force_rms.transpose() << ", moment RMS [N m] "
        << report.residual_moment_rms.transpose();
   Progress(kName, line.str());
+  if (report.reduction) {
+    std::ostringstream reduced;
+    reduced.precision(4);
+    reduced << "after reduction: residual force RMS [N] "
+            << AxisRms(report.reduction->force_after).transpose() << ", moment RMS [N m] "
+            << AxisRms(report.reduction->moment_after).transpose() << "; largest RMS angle change "
+            << MaxAngleChangeDeg(*report.reduction, report.result.rotational) << " deg";
+    Progress(kName, reduced.str());
+  }
   if (args.common.out_dir.empty()) return kExitSuccess;
   WriteOutputs(args.common.out_dir, config, report, wall);
   Progress(kName, "wrote " + args.common.out_dir +

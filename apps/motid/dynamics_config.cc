@@ -8,7 +8,7 @@ DynamicsConfig ReadDynamicsConfig(const Config& in) {
   const YAML::Node& root = in.root();
   in.Keys(root, "",
           {"project_root", "model", "coordinates", "coordinates_in_degrees", "time", "lowpass_hz",
-           "external_loads", "force_plates", "plot_columns"});
+           "external_loads", "force_plates", "plot_columns", "reduce_residuals"});
   DynamicsConfig c;
   c.source = in.path();
   DynamicsRequest& r = c.request;
@@ -41,6 +41,32 @@ DynamicsConfig ReadDynamicsConfig(const Config& in) {
     if (fp["feet"]) r.foot_bodies = in.Strings(fp["feet"], "force_plates.feet");
     if (fp["threshold_n"])
       r.plate_cop_threshold = in.NonNegative(fp["threshold_n"], "force_plates.threshold_n");
+  }
+  if (const YAML::Node& rr = root["reduce_residuals"]) {
+    const std::string k = "reduce_residuals";
+    in.Keys(rr, k,
+            {"knot_spacing_s", "degree", "force_scale_n", "moment_scale_nm", "angle_scale_deg",
+             "translation_scale_m", "max_angle_change_deg", "max_translation_change_m",
+             "max_iterations"});
+    ResidualReductionOptions o;
+    if (rr["knot_spacing_s"])
+      o.knot_spacing = in.Positive(rr["knot_spacing_s"], k + ".knot_spacing_s");
+    if (rr["degree"]) o.degree = in.Integer(rr["degree"], k + ".degree", 3, 5);
+    if (rr["force_scale_n"]) o.force_scale = in.Positive(rr["force_scale_n"], k + ".force_scale_n");
+    if (rr["moment_scale_nm"])
+      o.moment_scale = in.Positive(rr["moment_scale_nm"], k + ".moment_scale_nm");
+    if (rr["angle_scale_deg"])
+      o.angle_scale_deg = in.Positive(rr["angle_scale_deg"], k + ".angle_scale_deg");
+    if (rr["translation_scale_m"])
+      o.translation_scale = in.Positive(rr["translation_scale_m"], k + ".translation_scale_m");
+    if (rr["max_angle_change_deg"])
+      o.max_angle_change_deg = in.Positive(rr["max_angle_change_deg"], k + ".max_angle_change_deg");
+    if (rr["max_translation_change_m"])
+      o.max_translation_change =
+          in.Positive(rr["max_translation_change_m"], k + ".max_translation_change_m");
+    if (rr["max_iterations"])
+      o.max_iterations = in.Integer(rr["max_iterations"], k + ".max_iterations", 1, 10000);
+    r.reduce_residuals = o;
   }
   if (root["plot_columns"])
     c.plot_columns = in.Integer(root["plot_columns"], "plot_columns", 1, 12);

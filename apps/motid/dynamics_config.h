@@ -28,6 +28,13 @@ struct DynamicsConfig {
 ///     bodies: [auto, auto]         # per plate: a body, auto or none (default: all auto)
 ///     feet: [calcn_r, calcn_l]     # candidates of auto (default)
 ///     threshold_n: 20              # below it a plate carries no load
+///   reduce_residuals:              # optional: correct the coordinates (residual_reduction.h)
+///     knot_spacing_s: 0.05         # B-spline correction; degree: 3
+///     force_scale_n: 1             # residual weights: 1 N weighs as much as ...
+///     moment_scale_nm: 1
+///     angle_scale_deg: 0.5         # ... this coordinate change (translation_scale_m: 0.005)
+///     max_angle_change_deg: 10     # bounds (max_translation_change_m: 0.05)
+///     max_iterations: 50
 DynamicsConfig ReadDynamicsConfig(const Config& config);
 
 /// The same from an OpenSim inverse-dynamics setup file (paths relative to it).

@@ -35,6 +35,27 @@ Eigen::Vector3d Rms(const Eigen::MatrixX3d& x) {
   return (x.colwise().squaredNorm() / static_cast<double>(x.rows())).cwiseSqrt().transpose();
 }
 
+// The processed trial and its loads at each frame, for ReduceResiduals.
+ResidualReductionInput ReductionInput(const Model& model, const TrialDynamicsResult& r,
+                                      const ExternalLoads* loads) {
+  ResidualReductionInput in;
+  in.time = r.time;
+  in.q = r.q;
+  in.qd = r.qd;
+  in.qdd = r.qdd;
+  in.rotational = r.rotational;
+  Data d(model);
+  const VectorX zero = VectorX::Zero(model.nv());
+  in.loads.resize(static_cast<std::size_t>(r.time.size()));
+  for (int k = 0; k < r.time.size(); ++k) {
+    if (!loads || loads->num_wrenches() == 0) continue;
+    if (loads->needs_poses())
+      ComputeForwardKinematics(model, r.q.row(k).transpose(), zero, zero, &d);
+    loads->Evaluate(r.time[k], d, &in.loads[static_cast<std::size_t>(k)]);
+  }
+  return in;
+}
+
 }  // namespace
 
 bool DynamicsRequest::IsValid(std::string* error) const {
@@ -48,6 +69,7 @@ bool DynamicsRequest::IsValid(std::string* error) const {
     return fail("give the loads as an ExternalLoads file or as C3D force plates, not both");
   if (!(plate_cop_threshold >= 0.0) || !std::isfinite(plate_cop_threshold))
     return fail("the plate threshold must be a finite number >= 0 [N]");
+  if (reduce_residuals && !reduce_residuals->IsValid(error)) return false;
   return trial.IsValid(error);
 }
 
@@ -163,6 +185,10 @@ DynamicsReport RunDynamics(const DynamicsRequest& request) {
   report.residual_moment_rms = Rms(report.result.residual_moment);
   report.residual_force_peak = report.result.residual_force.cwiseAbs().colwise().maxCoeff();
   report.residual_moment_peak = report.result.residual_moment.cwiseAbs().colwise().maxCoeff();
+  if (request.reduce_residuals)
+    report.reduction =
+        ReduceResiduals(model, ReductionInput(model, report.result, loads ? &*loads : nullptr),
+                        *request.reduce_residuals);
   return report;
 }
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "motid/dynamics/inverse_dynamics_setup.h"
+#include "motid/dynamics/residual_reduction.h"
 #include "motid/dynamics/trial_dynamics.h"
 #include "motid/model/model.h"
 
@@ -29,6 +30,8 @@ struct DynamicsRequest {
   std::vector<std::string> foot_bodies = {"calcn_r", "calcn_l"};
   double plate_cop_threshold = 20.0;  ///< [N] below it a plate carries no load
   TrialDynamicsOptions trial;
+  /// When set, the root residuals are then reduced by correcting the coordinates.
+  std::optional<ResidualReductionOptions> reduce_residuals;
 
   bool IsValid(std::string* error) const;
 };
@@ -42,6 +45,9 @@ struct DynamicsReport {
   Eigen::Vector3d residual_moment_rms = Eigen::Vector3d::Zero();  ///< [N m]
   Eigen::Vector3d residual_force_peak = Eigen::Vector3d::Zero();  ///< max |.| per axis
   Eigen::Vector3d residual_moment_peak = Eigen::Vector3d::Zero();
+  /// With request.reduce_residuals: the corrected trial (its before tables are the residuals
+  /// above).
+  std::optional<ResidualReductionResult> reduction;
 };
 
 /// The request an OpenSim *_Setup_InverseDynamics.xml describes (its paths already resolved).
