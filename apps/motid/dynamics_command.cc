@@ -170,6 +170,7 @@ void WriteOutputs(const fs::path& out, const DynamicsConfig& config, const Dynam
   }
   j.Member("residual_force_peak_n", report.residual_force_peak);
   j.Member("residual_moment_peak_nm", report.residual_moment_peak);
+  if (report.segments) WriteTrialSegmentsSummary(*report.segments, &j);
   j.Key("missing_coordinates");
   j.BeginArray();
   for (const std::string& m : r.missing_coordinates) j.String(m);

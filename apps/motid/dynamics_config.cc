@@ -6,9 +6,10 @@ namespace motid::app {
 
 DynamicsConfig ReadDynamicsConfig(const Config& in) {
   const YAML::Node& root = in.root();
-  in.Keys(root, "",
-          {"project_root", "model", "coordinates", "coordinates_in_degrees", "time", "lowpass_hz",
-           "external_loads", "force_plates", "plot_columns", "reduce_residuals"});
+  in.Keys(
+      root, "",
+      {"project_root", "model", "coordinates", "coordinates_in_degrees", "time", "lowpass_hz",
+       "external_loads", "force_plates", "plot_columns", "reduce_residuals", "segment_parameters"});
   DynamicsConfig c;
   c.source = in.path();
   DynamicsRequest& r = c.request;
@@ -67,6 +68,19 @@ DynamicsConfig ReadDynamicsConfig(const Config& in) {
     if (rr["max_iterations"])
       o.max_iterations = in.Integer(rr["max_iterations"], k + ".max_iterations", 1, 10000);
     r.reduce_residuals = o;
+  }
+  if (const YAML::Node& sp = root["segment_parameters"]) {
+    const std::string k = "segment_parameters";
+    in.Keys(sp, k, {"fit_fraction", "prior_weight", "body_mass_kg", "symmetric_sides"});
+    TrialSegmentsOptions o;
+    if (sp["fit_fraction"]) o.fit_fraction = in.Positive(sp["fit_fraction"], k + ".fit_fraction");
+    if (sp["prior_weight"])
+      o.identification.prior_weight = in.Positive(sp["prior_weight"], k + ".prior_weight");
+    if (sp["body_mass_kg"])
+      o.identification.body_mass = in.Positive(sp["body_mass_kg"], k + ".body_mass_kg");
+    if (sp["symmetric_sides"])
+      o.symmetric_sides = in.Bool(sp["symmetric_sides"], k + ".symmetric_sides");
+    r.segment_parameters = o;
   }
   if (root["plot_columns"])
     c.plot_columns = in.Integer(root["plot_columns"], "plot_columns", 1, 12);

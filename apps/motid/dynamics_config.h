@@ -35,6 +35,11 @@ struct DynamicsConfig {
 ///     angle_scale_deg: 0.5         # ... this coordinate change (translation_scale_m: 0.005)
 ///     max_angle_change_deg: 10     # bounds (max_translation_change_m: 0.05)
 ///     max_iterations: 50
+///   segment_parameters:            # optional: identify segments from the root rows first
+///     fit_fraction: 0.5            # first part fits, the rest is held out (validation table)
+///     prior_weight: 0.001          # of the model's own parameters
+///     body_mass_kg: 72.6           # default: the model's total mass
+///     symmetric_sides: no          # tie <x>_r and <x>_l
 DynamicsConfig ReadDynamicsConfig(const Config& config);
 
 /// The same from an OpenSim inverse-dynamics setup file (paths relative to it).

@@ -18,3 +18,9 @@ reduce_residuals:
   angle_scale_deg: 0.5
   translation_scale_m: 0.005
   max_iterations: 50
+# Segment parameters from the pelvis (root) rows first, held out on the second half of the frames
+# (the validation table of summary.json), then identified on all frames for the reduction.
+segment_parameters:
+  fit_fraction: 0.5
+  prior_weight: 3
+  symmetric_sides: yes

@@ -5,6 +5,7 @@ find_library(MOTID_TINYXML_LIBRARY tinyxml REQUIRED)
 motid_add_library(dynamics
   SOURCES src/external_loads.cc src/inverse_dynamics_setup.cc src/plate_loads.cc src/run_dynamics.cc src/trial_dynamics.cc
           src/xml_util.cc src/residual_reduction.cc src/residual_reduction_report.cc
+          src/trial_segments.cc
   PUBLIC_DEPS motid::cmtm motid::io motid::ident motid::bspline
   PRIVATE_DEPS ${MOTID_TINYXML_LIBRARY} Ceres::ceres)
 target_include_directories(motid_dynamics SYSTEM PRIVATE ${MOTID_TINYXML_INCLUDE_DIR})

@@ -70,6 +70,7 @@ bool DynamicsRequest::IsValid(std::string* error) const {
   if (!(plate_cop_threshold >= 0.0) || !std::isfinite(plate_cop_threshold))
     return fail("the plate threshold must be a finite number >= 0 [N]");
   if (reduce_residuals && !reduce_residuals->IsValid(error)) return false;
+  if (segment_parameters && !segment_parameters->IsValid(error)) return false;
   return trial.IsValid(error);
 }
 
@@ -185,10 +186,15 @@ DynamicsReport RunDynamics(const DynamicsRequest& request) {
   report.residual_moment_rms = Rms(report.result.residual_moment);
   report.residual_force_peak = report.result.residual_force.cwiseAbs().colwise().maxCoeff();
   report.residual_moment_peak = report.result.residual_moment.cwiseAbs().colwise().maxCoeff();
-  if (request.reduce_residuals)
-    report.reduction =
-        ReduceResiduals(model, ReductionInput(model, report.result, loads ? &*loads : nullptr),
-                        *request.reduce_residuals);
+  if (request.reduce_residuals || request.segment_parameters) {
+    const ResidualReductionInput in =
+        ReductionInput(model, report.result, loads ? &*loads : nullptr);
+    if (request.segment_parameters)
+      report.segments = IdentifyTrialSegments(model, in, *request.segment_parameters);
+    if (request.reduce_residuals)
+      report.reduction = ReduceResiduals(report.segments ? report.segments->model : model, in,
+                                         *request.reduce_residuals);
+  }
   return report;
 }
 

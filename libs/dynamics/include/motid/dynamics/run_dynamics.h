@@ -12,6 +12,7 @@
 #include "motid/dynamics/inverse_dynamics_setup.h"
 #include "motid/dynamics/residual_reduction.h"
 #include "motid/dynamics/trial_dynamics.h"
+#include "motid/dynamics/trial_segments.h"
 #include "motid/model/model.h"
 
 namespace motid {
@@ -32,6 +33,9 @@ struct DynamicsRequest {
   TrialDynamicsOptions trial;
   /// When set, the root residuals are then reduced by correcting the coordinates.
   std::optional<ResidualReductionOptions> reduce_residuals;
+  /// When set, segment parameters are identified from the root rows (checked on a held-out part);
+  /// the reduction then uses them.
+  std::optional<TrialSegmentsOptions> segment_parameters;
 
   bool IsValid(std::string* error) const;
 };
@@ -48,6 +52,7 @@ struct DynamicsReport {
   /// With request.reduce_residuals: the corrected trial (its before tables are the residuals
   /// above).
   std::optional<ResidualReductionResult> reduction;
+  std::optional<TrialSegmentsReport> segments;  ///< with request.segment_parameters
 };
 
 /// The request an OpenSim *_Setup_InverseDynamics.xml describes (its paths already resolved).
