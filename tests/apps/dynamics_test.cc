@@ -105,6 +105,56 @@ TEST_F(DynamicsAppTest, BadInputIsNamedAndWritesNothing) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// The residual-reduction example on subject01 walk1 (0.5-1.6 s): the bars of docs/dynamics.md.
+TEST_F(DynamicsAppTest, ReduceResidualsExampleMeetsItsBars) {
+  MOTID_SHARED_DATA_OR_SKIP(ik, std::string(kIdTests) + "subject01_walk1_ik.mot");
+  const std::string config = testing::SourceDir() + "/data/examples/reduce_subject01.yaml";
+  const fs::path out = dir_ / "reduce";
+  const RunResult r = Run({"dynamics", config, "--out", out.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ExpectOutputs(out, 67);
+  for (const char* f :
+       {"residuals_reduced.png", "residuals_reduced.sto", "coordinates_reduced.sto"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  const YAML::Node s = YAML::LoadFile((out / "summary.json").string());
+  const YAML::Node before = s["reduce_residuals"]["before"];
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_LE(s["residual_force_rms_n"][k].as<double>(), 5.0) << k;
+    EXPECT_LE(s["residual_moment_rms_nm"][k].as<double>(), 7.0) << k;
+    EXPECT_GT(before["residual_force_rms_n"][k].as<double>(), 10.0) << k;
+  }
+  EXPECT_TRUE(s["marker_rms_m"].IsNull());  // the dataset has no markers: coordinates tracked
+  EXPECT_EQ(s["tracking"].as<std::string>(), "coordinates");
+  EXPECT_LE(s["max_angle_change_deg"].as<double>(), 3.0);
+  EXPECT_LT(s["wall_time_s"].as<double>(), 60.0);
+  EXPECT_EQ(s["reduce_residuals"]["coordinate_changes"].size(), 23u);
+  const YAML::Node v = s["segment_parameters"]["validation"];
+  for (const char* key :
+       {"fit_generic", "fit_identified", "held_out_generic", "held_out_identified"})
+    EXPECT_EQ(v[key]["residual_force_rms_n"].size(), 3u) << key;
+  EXPECT_EQ(s["segment_parameters"]["segments"].size(), 12u);
+}
+
+TEST_F(DynamicsAppTest, BadReductionKeysAreNamed) {
+  const fs::path model = fs::path(testing::SourceDir()) / "data/models/gait2354.urdf";
+  const fs::path coords =
+      WriteConfig("x.mot",
+                  "x\nversion=1\nnRows=2\nnColumns=2\ninDegrees=no\nendheader\ntime\tknee_angle_r\n"
+                  "0\t0\n0.01\t0\n");
+  const std::string head = "model: " + model.string() + "\ncoordinates: " + coords.string() + "\n";
+  ExpectBadInput(
+      Run({"dynamics", WriteConfig("a.yaml", head + "reduce_residuals:\n  knots: 3\n").string()}),
+      {"a.yaml", "knots"});
+  ExpectBadInput(
+      Run({"dynamics",
+           WriteConfig("b.yaml", head + "reduce_residuals:\n  force_scale_n: -1\n").string()}),
+      {"b.yaml", "reduce_residuals.force_scale_n"});
+  ExpectBadInput(
+      Run({"dynamics",
+           WriteConfig("c.yaml", head + "segment_parameters:\n  fit_fraction: 2\n").string()}),
+      {"c.yaml", "fit_fraction"});
+}
+
 // A model the project ships, a motion made here, no loads: the root carries the weight.
 TEST_F(DynamicsAppTest, SynthesizedMotionWithoutLoads) {
   const fs::path model = fs::path(testing::SourceDir()) / "data/models/gait2354.urdf";
