@@ -71,7 +71,7 @@ DynamicsConfig ReadDynamicsConfig(const Config& in) {
   }
   if (const YAML::Node& sp = root["segment_parameters"]) {
     const std::string k = "segment_parameters";
-    in.Keys(sp, k, {"fit_fraction", "prior_weight", "body_mass_kg", "symmetric_sides"});
+    in.Keys(sp, k, {"fit_fraction", "prior_weight", "body_mass_kg", "symmetric_sides", "apply"});
     TrialSegmentsOptions o;
     if (sp["fit_fraction"]) o.fit_fraction = in.Positive(sp["fit_fraction"], k + ".fit_fraction");
     if (sp["prior_weight"])
@@ -80,6 +80,7 @@ DynamicsConfig ReadDynamicsConfig(const Config& in) {
       o.identification.body_mass = in.Positive(sp["body_mass_kg"], k + ".body_mass_kg");
     if (sp["symmetric_sides"])
       o.symmetric_sides = in.Bool(sp["symmetric_sides"], k + ".symmetric_sides");
+    if (sp["apply"]) o.apply = in.Bool(sp["apply"], k + ".apply");
     r.segment_parameters = o;
   }
   if (root["plot_columns"])

@@ -40,6 +40,7 @@ struct DynamicsConfig {
 ///     prior_weight: 0.001          # of the model's own parameters
 ///     body_mass_kg: 72.6           # default: the model's total mass
 ///     symmetric_sides: no          # tie <x>_r and <x>_l
+///     apply: yes                   # the reduction uses them (no: report only)
 DynamicsConfig ReadDynamicsConfig(const Config& config);
 
 /// The same from an OpenSim inverse-dynamics setup file (paths relative to it).

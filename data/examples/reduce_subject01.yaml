@@ -18,9 +18,12 @@ reduce_residuals:
   angle_scale_deg: 0.5
   translation_scale_m: 0.005
   max_iterations: 50
-# Segment parameters from the pelvis (root) rows first, held out on the second half of the frames
-# (the validation table of summary.json), then identified on all frames for the reduction.
+# Segment parameters from the pelvis (root) rows, fitted on the first half of the frames and
+# judged on the second (the validation table of summary.json). On this 1.1 s trial they do not
+# lower the held-out residuals on every axis, so the reduction keeps the scaled model's own
+# parameters (apply: no); docs/dynamics.md has the table.
 segment_parameters:
   fit_fraction: 0.5
   prior_weight: 3
   symmetric_sides: yes
+  apply: no

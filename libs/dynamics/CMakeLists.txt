@@ -13,5 +13,6 @@ target_include_directories(motid_dynamics SYSTEM PRIVATE ${MOTID_TINYXML_INCLUDE
 if(MOTID_BUILD_TESTS)
   motid_add_test(dynamics_test
     SOURCES tests/trial_dynamics_test.cc tests/opensim_id_test.cc tests/plate_loads_test.cc tests/residual_reduction_test.cc
+            tests/trial_segments_test.cc
     DEPS motid::dynamics motid::test_support)
 endif()

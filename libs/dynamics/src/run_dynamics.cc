@@ -192,8 +192,9 @@ DynamicsReport RunDynamics(const DynamicsRequest& request) {
     if (request.segment_parameters)
       report.segments = IdentifyTrialSegments(model, in, *request.segment_parameters);
     if (request.reduce_residuals)
-      report.reduction = ReduceResiduals(report.segments ? report.segments->model : model, in,
-                                         *request.reduce_residuals);
+      report.reduction = ReduceResiduals(
+          report.segments && request.segment_parameters->apply ? report.segments->model : model, in,
+          *request.reduce_residuals);
   }
   return report;
 }

@@ -37,6 +37,8 @@ void WriteTrialSegmentsSummary(const TrialSegmentsReport& r, JsonWriter* j) {
   j->Member("body_mass_kg", r.body_mass);
   j->Member("fit_frames", r.fit_frames);
   j->Member("held_out_frames", r.held_out_frames);
+  j->Key("applied");
+  j->Bool(r.applied);
   j->Key("validation");
   j->BeginObject();
   Rms("fit_generic", r.fit_generic, j);
@@ -118,6 +120,7 @@ TrialSegmentsReport IdentifyTrialSegments(const Model& model, const ResidualRedu
     }
   }
   r.body_mass = io.body_mass;
+  r.applied = options.apply;
 
   const SegmentIdentificationResult part =
       IdentifySegmentParameters(model, Frames(in, 0, r.fit_frames), r.phi_generic, io);

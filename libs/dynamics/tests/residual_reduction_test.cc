@@ -9,6 +9,7 @@
 #include <cmath>
 #include <random>
 
+#include "humanoid_trial.h"
 #include "motid/cmtm/inverse_dynamics.h"
 #include "motid/cmtm/kinematics.h"
 #include "motid/core/error.h"
@@ -71,64 +72,11 @@ TEST(ResidualReduction, AnalyticJacobianMatchesCentralDifferences) {
   EXPECT_LT(MaxRelativeError(MakeHumanoid(), 9u), 1e-6);
 }
 
-// A smooth multi-sine trial of the humanoid; its loads are the root wrench of the true motion
-// on the two feet, so the true coordinates have no residual. The coordinates handed to the
-// reduction carry a smooth error, which leaves residuals; the correction removes most of them.
+// The coordinates handed to the reduction carry a smooth 1 deg error, which leaves residuals;
+// the correction removes most of them.
 TEST(ResidualReduction, RemovesTheResidualsOfASmoothCoordinateError) {
   const Model model = MakeHumanoid();
-  const int nv = model.nv(), T = 81;
-  std::mt19937 rng(4u);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  VectorX amp(nv), freq(nv), phase(nv);
-  for (int j = 0; j < nv; ++j) {
-    amp[j] = j < 3 ? 0.03 : 0.4 * u(rng);
-    freq[j] = 2.0 * M_PI * (0.5 + 0.5 * std::abs(u(rng)));
-    phase[j] = M_PI * u(rng);
-  }
-  ResidualReductionInput in;
-  in.time.resize(T);
-  in.q.resize(T, nv);
-  in.qd.resize(T, nv);
-  in.qdd.resize(T, nv);
-  in.rotational.assign(static_cast<std::size_t>(nv), true);
-  for (int j = 0; j < 3; ++j) in.rotational[static_cast<std::size_t>(j)] = false;
-  const int foot_l = model.FindLink("left_leg_link6"), foot_r = model.FindLink("right_leg_link6");
-  Data d(model);
-  for (int f = 0; f < T; ++f) {
-    const double t = 0.01 * f;
-    in.time[f] = t;
-    VectorX q(nv), qd(nv), qdd(nv);
-    for (int j = 0; j < nv; ++j) {
-      const double s = freq[j] * t + phase[j];
-      q[j] = amp[j] * std::sin(s);
-      qd[j] = amp[j] * freq[j] * std::cos(s);
-      qdd[j] = -amp[j] * freq[j] * freq[j] * std::sin(s);
-    }
-    q[2] += 0.95;
-    const VectorX tau = ComputeInverseDynamics(model, q, qd, qdd, {}, &d);
-    const Transform A = d.pose[0];
-    const Vector3 force = A.R * tau.head<3>(), moment = A.R * tau.segment<3>(3);
-    std::vector<ExternalWrench> loads(2);
-    for (int side = 0; side < 2; ++side) {
-      ExternalWrench& w = loads[static_cast<std::size_t>(side)];
-      w.link = side == 0 ? foot_l : foot_r;
-      w.point = d.pose[w.link].p;
-      const double share = side == 0 ? 0.6 : 0.4;
-      w.force = share * force;
-      w.moment = share * (moment - (w.point - A.p).cross(force));
-    }
-    in.loads.push_back(loads);
-    // The measured coordinates: a slow 1 deg error on the trunk and hip joints.
-    const double a = M_PI / 180.0, w0 = 2.0 * M_PI * 1.2;
-    for (int j = 3; j < 9; ++j) {
-      q[j] += a * std::sin(w0 * t + 0.3);
-      qd[j] += a * w0 * std::cos(w0 * t + 0.3);
-      qdd[j] -= a * w0 * w0 * std::sin(w0 * t + 0.3);
-    }
-    in.q.row(f) = q.transpose();
-    in.qd.row(f) = qd.transpose();
-    in.qdd.row(f) = qdd.transpose();
-  }
+  const ResidualReductionInput in = testing::HumanoidTrial(model, model, 81, 1.0, 4u);
   ResidualReductionOptions o;
   o.max_iterations = 30;
   const ResidualReductionResult r = ReduceResiduals(model, in, o);

@@ -136,7 +136,14 @@ SegmentIdentificationResult IdentifySegmentParameters(const Model& model,
 
   SegmentIdentificationResult r;
   const std::vector<std::string> names = RegressorColumnNames(model, RegressorOptions{});
-  r.base = ComputeBaseParameters(W, names, PreferredPivotOrder(model, RegressorOptions{}));
+  // Combinations the frames excite too weakly for a least-squares estimate (condition number
+  // above 1e9) count as unidentifiable: the pivot tolerance grows until the base regressor is
+  // well enough conditioned.
+  BaseParameterOptions bo;
+  for (;; bo.tolerance *= 10.0) {
+    r.base = ComputeBaseParameters(W, names, PreferredPivotOrder(model, RegressorOptions{}), bo);
+    if (bo.tolerance >= 1e-3 || ConditionNumber(r.base.BaseRegressor(W)) < 1e9) break;
+  }
   const LeastSquaresResult ls = SolveLeastSquares(r.base.BaseRegressor(W), b, 6);
   r.base_estimate = ls.beta;
   r.base_sigma_percent = ls.relative_std_percent;

@@ -24,6 +24,9 @@ struct TrialSegmentsOptions {
   /// Adds every pair of links named <x>_r and <x>_l (OpenSim's convention) to the symmetric
   /// pairs, mirrored about their frames' z axis.
   bool symmetric_sides = false;
+  /// Whether a residual reduction that follows uses the parameters identified on all frames
+  /// (false: the model's own; the held-out table is then only a report).
+  bool apply = true;
 
   bool IsValid(std::string* error) const;
 };
@@ -42,6 +45,7 @@ struct TrialSegmentsReport {
   Model model;
   SegmentIdentificationResult all;  ///< the identification on all frames
   double body_mass = 0.0;           ///< [kg] used
+  bool applied = false;             ///< TrialSegmentsOptions::apply
 };
 
 /// Root residuals of `frames` of `input` with `model`'s parameters.
