@@ -9,9 +9,9 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <random>
 
 #include "motid/dynamics/residual_reduction.h"
+#include "motid/ident/base_parameters.h"
 #include "motid/model/builders.h"
 #include "motid/model/osim.h"
 
@@ -31,15 +31,9 @@ Model BenchmarkModel(int which) {
 
 struct Frame {
   explicit Frame(int which) : model(BenchmarkModel(which)), data(model) {
-    std::mt19937 rng(7u);
-    std::uniform_real_distribution<double> u(-0.5, 0.5);
     const int nv = model.nv();
-    VectorX q(nv), qd(nv), qdd(nv);
-    for (int j = 0; j < nv; ++j) {
-      q[j] = u(rng);
-      qd[j] = u(rng);
-      qdd[j] = u(rng);
-    }
+    VectorX q, qd, qdd;
+    RandomIdentificationState(model, 7u, &q, &qd, &qdd);
     VectorX time = VectorX::LinSpaced(67, 0.5, 1.6);
     const BSplineTrajectory spline = CorrectionSpline(time, nv, options);
     SampleWeights w = spline.MakeSampleWeights();

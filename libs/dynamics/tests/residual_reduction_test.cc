@@ -13,6 +13,7 @@
 #include "motid/cmtm/inverse_dynamics.h"
 #include "motid/cmtm/kinematics.h"
 #include "motid/core/error.h"
+#include "motid/ident/base_parameters.h"
 #include "motid/model/builders.h"
 
 namespace motid {
@@ -37,12 +38,8 @@ double MaxRelativeError(const Model& model, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const int nv = model.nv();
-  VectorX q(nv), qd(nv), qdd(nv);
-  for (int j = 0; j < nv; ++j) {
-    q[j] = u(rng);
-    qd[j] = u(rng);
-    qdd[j] = u(rng);
-  }
+  VectorX q, qd, qdd;
+  RandomIdentificationState(model, seed, &q, &qd, &qdd);
   VectorX time(11);
   for (int k = 0; k < 11; ++k) time[k] = 0.01 * k;
   ResidualReductionOptions o;

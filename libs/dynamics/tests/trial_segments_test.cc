@@ -5,11 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include <random>
-
 #include "humanoid_trial.h"
 #include "motid/core/error.h"
-#include "motid/ident/consistent.h"
 #include "motid/ident/regressor.h"
 #include "motid/model/builders.h"
 
@@ -17,15 +14,8 @@ namespace motid {
 namespace {
 
 Model WrongModel(const Model& truth, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> n(0.0, 0.15);
-  VectorX phi = StandardParameters(truth, RegressorOptions{});
-  for (int i = 0; i < truth.num_links(); ++i) {
-    Vector10 theta = ParametersToLogCholesky(phi.segment<10>(10 * i));
-    for (int k = 0; k < 10; ++k) theta[k] += n(rng);
-    phi.segment<10>(10 * i) = LogCholeskyToParameters(theta);
-  }
-  return ModelWithParameters(truth, phi);
+  return ModelWithParameters(
+      truth, PerturbedParameters(StandardParameters(truth, RegressorOptions{}), 0.15, seed));
 }
 
 TEST(TrialSegments, HeldOutResidualsFallWithTheIdentifiedParameters) {

@@ -3,6 +3,7 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include <Eigen/QR>
 
@@ -60,6 +61,18 @@ Eigen::Matrix<double, 10, 10> MirrorParameterMap(int axis) {
   for (int k = 0; k < 3; ++k)
     if (products[k][0] == axis || products[k][1] == axis) s[index[k]] = -1.0;
   return s.asDiagonal();
+}
+
+VectorX PerturbedParameters(const VectorX& phi, double sigma, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> n(0.0, sigma);
+  VectorX out = phi;
+  for (int i = 0; i < static_cast<int>(phi.size()) / kParametersPerLink; ++i) {
+    Vector10 theta = ParametersToLogCholesky(phi.segment<10>(kParametersPerLink * i));
+    for (int k = 0; k < 10; ++k) theta[k] += n(rng);
+    out.segment<10>(kParametersPerLink * i) = LogCholeskyToParameters(theta);
+  }
+  return out;
 }
 
 void RootEquations(const Model& model, const SegmentFrame& frame, Eigen::Ref<MatrixX> Y,

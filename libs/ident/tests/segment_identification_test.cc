@@ -87,15 +87,7 @@ std::vector<SegmentFrame> SimulatedTrial(const Model& model, int count, const No
 
 // The scaled-model stand-in: every link's log-Cholesky parameters perturbed (15 % scale).
 VectorX PerturbedPrior(const Model& model, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> n(0.0, 0.15);
-  VectorX phi = StandardParameters(model, RegressorOptions{});
-  for (int i = 0; i < model.num_links(); ++i) {
-    Vector10 theta = ParametersToLogCholesky(phi.segment<10>(10 * i));
-    for (int k = 0; k < 10; ++k) theta[k] += n(rng);
-    phi.segment<10>(10 * i) = LogCholeskyToParameters(theta);
-  }
-  return phi;
+  return PerturbedParameters(StandardParameters(model, RegressorOptions{}), 0.15, seed);
 }
 
 // The whole-body first moment M c at q in the root frame as rows d_x, d_y, d_z (3 x p):

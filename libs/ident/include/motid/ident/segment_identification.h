@@ -100,6 +100,11 @@ bool IsIdentifiableCombination(const BaseParameters& base, const Eigen::Ref<cons
 /// axis and the products of inertia with it change sign).
 Eigen::Matrix<double, 10, 10> MirrorParameterMap(int axis);
 
+/// `phi` (10 per link) with every link's log-Cholesky parameters (consistent.h) plus Gaussian
+/// noise of standard deviation `sigma` from `seed`: a physically consistent stand-in for a scaled
+/// generic model in studies of identification. @throws motid::Error if a link is not consistent.
+VectorX PerturbedParameters(const VectorX& phi, double sigma, unsigned seed);
+
 /// Identifies the segment parameters from `frames` (one or several trials) with `phi_prior`
 /// (10 per link): the least-squares fit of the root equations, the prior, the body mass and the
 /// symmetry equations; physically consistent by a log-Cholesky fit (SolveConsistent) when the
