@@ -17,7 +17,9 @@
 #include "motid/core/progress.h"
 #include "motid/dynamics/dynamics_report.h"
 #include "motid/dynamics/dynamics_summary.h"
+#include "motid/dynamics/residual_reduction_report.h"
 #include "motid/viz/column_plots.h"
+#include "motid/viz/plot.h"
 
 namespace motid::app {
 namespace {
@@ -52,6 +54,28 @@ PlotOptions Options(std::string title, std::string y_label) {
   return o;
 }
 
+// The corrected coordinates, the residuals after the correction and their plot before/after.
+void WriteReductionOutputs(const fs::path& out, const TrialDynamicsResult& r,
+                           const ResidualReductionResult& red) {
+  WriteResidualReductionTables(out, r, red);
+  const std::vector<double> t(r.time.data(), r.time.data() + r.time.size());
+  std::vector<PlotPanel> panels(6);
+  const char* axes[3] = {"x", "y", "z"};
+  for (int k = 0; k < 6; ++k) {
+    const bool f = k < 3;
+    const Eigen::MatrixX3d& before = f ? red.force_before : red.moment_before;
+    const Eigen::MatrixX3d& after = f ? red.force_after : red.moment_after;
+    panels[k].series.push_back(Series("before", t, Column(before, k % 3)));
+    panels[k].series.push_back(Series("after", t, Column(after, k % 3)));
+    panels[k].options =
+        Options(std::string(f ? "F" : "M").append(axes[k % 3]), f ? "force [N]" : "moment [N m]");
+    panels[k].options.width = 420;
+    panels[k].options.height = 280;
+  }
+  WritePlotGrid((out / "residuals_reduced.png").string(), panels, 3,
+                "Root residuals before and after reduction (world axes)");
+}
+
 void WriteOutputs(const fs::path& out, const DynamicsConfig& config, const DynamicsReport& report,
                   double wall_time) {
   const TrialDynamicsResult& r = report.result;
@@ -83,6 +107,7 @@ void WriteOutputs(const fs::path& out, const DynamicsConfig& config, const Dynam
   residual_panels[1].options = Options("Residual moment at the root", "moment [N m]");
   WritePlotGrid((out / "residuals.png").string(), residual_panels, 2,
                 "Root residuals (world axes)");
+  if (report.reduction) WriteReductionOutputs(out, r, *report.reduction);
 
   std::ostringstream s;
   JsonWriter j(&s);
@@ -130,6 +155,15 @@ int Run(const DynamicsArgs& args) {
        << report.residual_force_rms.transpose() << ", moment RMS [N m] "
        << report.residual_moment_rms.transpose();
   Progress(kName, line.str());
+  if (report.reduction) {
+    std::ostringstream reduced;
+    reduced.precision(4);
+    reduced << "after reduction: residual force RMS [N] "
+            << AxisRms(report.reduction->force_after).transpose() << ", moment RMS [N m] "
+            << AxisRms(report.reduction->moment_after).transpose() << "; largest RMS angle change "
+            << MaxAngleChangeDeg(*report.reduction, report.result.rotational) << " deg";
+    Progress(kName, reduced.str());
+  }
   if (args.common.out_dir.empty()) return kExitSuccess;
   WriteOutputs(args.common.out_dir, config, report, wall);
   Progress(kName, "wrote " + args.common.out_dir +

@@ -38,4 +38,16 @@ void WriteDynamicsTables(const std::filesystem::path& out, const TrialDynamicsRe
                     Table("Root Residuals", r.time, residual_labels, residuals));
 }
 
+void WriteResidualReductionTables(const std::filesystem::path& out, const TrialDynamicsResult& r,
+                                  const ResidualReductionResult& red) {
+  const std::vector<std::string> labels = {"residual_fx", "residual_fy", "residual_fz",
+                                           "residual_mx", "residual_my", "residual_mz"};
+  MatrixX residuals(r.time.size(), 6);
+  residuals << red.force_after, red.moment_after;
+  WriteOpenSimTable(out / "residuals_reduced.sto",
+                    Table("Root Residuals after reduction", r.time, labels, residuals));
+  WriteOpenSimTable(out / "coordinates_reduced.sto", Table("Coordinates after residual reduction",
+                                                           r.time, r.coordinate_names, red.q));
+}
+
 }  // namespace motid

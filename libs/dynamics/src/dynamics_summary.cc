@@ -2,6 +2,9 @@
 
 #include <string>
 
+#include "motid/dynamics/residual_reduction_report.h"
+#include "motid/dynamics/trial_segments.h"
+
 namespace motid {
 
 void WriteDynamicsSummary(const DynamicsRequest& request, const DynamicsReport& report,
@@ -22,10 +25,15 @@ void WriteDynamicsSummary(const DynamicsRequest& request, const DynamicsReport& 
   json->Member("frames", static_cast<int>(r.time.size()));
   json->Member("start_time_s", r.time.size() > 0 ? r.time[0] : 0.0);
   json->Member("end_time_s", r.time.size() > 0 ? r.time[r.time.size() - 1] : 0.0);
-  json->Member("residual_force_rms_n", report.residual_force_rms);
-  json->Member("residual_moment_rms_nm", report.residual_moment_rms);
+  if (report.reduction) {  // the residuals after the correction, with the before/after tables
+    WriteReductionSummary(*report.reduction, r.coordinate_names, r.rotational, json);
+  } else {
+    json->Member("residual_force_rms_n", report.residual_force_rms);
+    json->Member("residual_moment_rms_nm", report.residual_moment_rms);
+  }
   json->Member("residual_force_peak_n", report.residual_force_peak);
   json->Member("residual_moment_peak_nm", report.residual_moment_peak);
+  if (report.segments) WriteTrialSegmentsSummary(*report.segments, json);
   json->Key("missing_coordinates");
   json->BeginArray();
   for (const std::string& m : r.missing_coordinates) json->String(m);
