@@ -190,11 +190,23 @@ Model LoadModel(const std::string& spec, const std::string& what, const ModelLoa
   try {
     UrdfOptions urdf;
     urdf.read_geometry = options.read_geometry;
-    if (options.read_inertials && !options.zero_inertia_as_point_mass) return ReadUrdf(spec, urdf);
-    std::string xml = ReadTextFile(spec, "the URDF");
-    if (!options.read_inertials) xml = WithoutInertials(std::move(xml));
-    if (options.zero_inertia_as_point_mass) xml = PointMassInertias(std::move(xml));
-    return ParseUrdf(xml, spec, urdf);
+    // The subcommands draw links as sticks and compute nothing from meshes: a mesh that cannot be
+    // found (an unresolved package://) is skipped with a warning on stderr, not an error.
+    urdf.missing_meshes = UrdfMissingMesh::kSkipWithWarning;
+    urdf.zero_inertia =
+        options.reject_zero_inertia ? UrdfZeroInertia::kReject : UrdfZeroInertia::kAcceptZero;
+    UrdfModel read;
+    if (options.read_inertials && !options.zero_inertia_as_point_mass) {
+      read = ReadUrdfModel(spec, urdf);
+    } else {
+      std::string xml = ReadTextFile(spec, "the URDF");
+      if (!options.read_inertials) xml = WithoutInertials(std::move(xml));
+      if (options.zero_inertia_as_point_mass) xml = PointMassInertias(std::move(xml));
+      read = ParseUrdfModel(xml, spec, urdf);
+    }
+    for (const std::string& warning : read.warnings)
+      std::cerr << "motid: warning: " << warning << "\n";
+    return std::move(read.model);
   } catch (const Error& e) {
     throw Error(what + ": " + e.what());
   }

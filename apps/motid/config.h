@@ -58,7 +58,10 @@ inline constexpr std::size_t kMaxConfigNodes = 1000000;
 struct ModelLoadOptions {
   bool read_inertials = true;  ///< false: URDF <inertial> elements are ignored (massless links)
   bool zero_inertia_as_point_mass = false;  ///< a URDF inertia of all zeros becomes 1e-9 kg m^2
-  bool read_geometry = true;                ///< URDF visual geometry (meshes) for pictures
+  /// A URDF link with mass and an all-zero inertia tensor is an error (excitation, whose criteria
+  /// need every inertia); otherwise it is read as a point mass with a warning (docs/urdf.md).
+  bool reject_zero_inertia = false;
+  bool read_geometry = true;  ///< URDF visual geometry (meshes) for pictures
 };
 
 /// A built-in model by name: "spherical5", "humanoid", "serialN" (N >= 1, e.g. serial7) or

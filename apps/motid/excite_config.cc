@@ -17,6 +17,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 Model ReadModel(const Config& r, const YAML::Node& root) {
   ModelLoadOptions options;
   options.read_geometry = false;
+  options.reject_zero_inertia = true;  // unless point_mass: the criteria need every inertia
   if (const YAML::Node z = root["urdf_zero_inertia"])
     options.zero_inertia_as_point_mass =
         r.Enum<bool>(z, "urdf_zero_inertia", {{"reject", false}, {"point_mass", true}});

@@ -229,3 +229,44 @@ TEST_F(AppTest, BadConfigFilesAreBadInput) {
 
 }  // namespace
 }  // namespace motid::testing
+
+namespace motid::testing {
+namespace {
+
+// A two-link arm whose second link has a mass with an all-zero inertia tensor (a point mass, as
+// FIGAROH writes the TX40's link_6) and a mesh in a ROS package that is not installed.
+constexpr const char* kPointMassArmUrdf = R"(<robot name="pm_arm">
+  <link name="base"/>
+  <link name="l1">
+    <inertial><mass value="1"/><origin xyz="0 0 0.1"/>
+      <inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial>
+    <visual><geometry><mesh filename="package://absent_description/meshes/l1.stl"/></geometry></visual>
+  </link>
+  <link name="l2">
+    <inertial><mass value="0.2"/><origin xyz="0 0 0.05"/>
+      <inertia ixx="0" iyy="0" izz="0" ixy="0" ixz="0" iyz="0"/></inertial>
+  </link>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="l1"/><axis xyz="0 0 1"/>
+    <limit lower="-3" upper="3" effort="10" velocity="3"/></joint>
+  <joint name="j2" type="revolute"><parent link="l1"/><child link="l2"/>
+    <origin xyz="0 0 0.2"/><axis xyz="0 1 0"/>
+    <limit lower="-3" upper="3" effort="10" velocity="3"/></joint>
+</robot>
+)";
+
+// No subcommand needs meshes, and a point mass is a valid body for kinematics and dynamics: the
+// model loads with a warning per mesh skipped and per point mass (docs/urdf.md). The torque of j2
+// at q = 0 with qdd2 = 1 is the point mass's m r^2 = 0.2 * 0.05^2 (gravity along the joint axis
+// gives no torque when the arm is upright).
+TEST_F(AppTest, MissingMeshesAndPointMassesLoadWithWarnings) {
+  const std::filesystem::path urdf = WriteConfig("pm_arm.urdf", kPointMassArmUrdf);
+  const RunResult r = Run({"eval", "--model", urdf.string(), "--qdd", "0,1", "--format", "json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("warning"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("absent_description"), std::string::npos) << r.err;
+  const YAML::Node json = YAML::Load(r.out);
+  EXPECT_NEAR(json["tau"][1].as<double>(), 0.2 * 0.05 * 0.05, 1e-12);
+}
+
+}  // namespace
+}  // namespace motid::testing

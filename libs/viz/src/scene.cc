@@ -131,7 +131,8 @@ std::vector<int> CoordinateColumns(const Model& model, const TimeTable& table,
   }
   if (std::find(columns.begin(), columns.end(), -1) == columns.end()) return columns;
   std::vector<int> numbered(names.size(), -1);
-  for (std::size_t v = 0; v < names.size(); ++v) numbered[v] = table.Find("q" + std::to_string(v));
+  for (std::size_t v = 0; v < names.size(); ++v)
+    numbered[v] = table.Find(std::string("q").append(std::to_string(v)));
   if (std::find(numbered.begin(), numbered.end(), -1) == numbered.end()) return numbered;
   for (std::size_t v = 0; v < names.size(); ++v)
     if (columns[v] < 0)
