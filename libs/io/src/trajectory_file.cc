@@ -122,7 +122,7 @@ void SampledTrajectory::CheckConsistent(std::string_view context) const {
 }
 
 SampledTrajectory ReadTrajectory(std::istream& in, std::string_view name,
-                               const TrajectoryReadOptions& options) {
+                                 const TrajectoryReadOptions& options) {
   std::ostringstream buffer;
   buffer << in.rdbuf();
   if (in.bad()) throw TextError(name, 0, "", "read failed");
@@ -198,7 +198,7 @@ SampledTrajectory ReadTrajectory(std::istream& in, std::string_view name,
 }
 
 SampledTrajectory ReadTrajectory(const std::filesystem::path& path,
-                               const TrajectoryReadOptions& options) {
+                                 const TrajectoryReadOptions& options) {
   std::ifstream in;
   internal::OpenForReading(path, &in);
   return ReadTrajectory(in, internal::DisplayName(path), options);

@@ -71,7 +71,7 @@ TEST(TrajectoryFile, ReadsTheLegacySpellingsAndAnyQuantitySubset) {
   EXPECT_DOUBLE_EQ(b.qdd(0, 1), 4.0);
   // With the model's names the order is the model's; a coordinate may be named like a prefix.
   const SampledTrajectory c = Parse("time,qd:b,q:b,q_x,qd:q_x\n0,1,2,3,4\n",
-                                  {.names = {"q_x", "b"}, .required = {TrajectoryQuantity::kQd}});
+                                    {.names = {"q_x", "b"}, .required = {TrajectoryQuantity::kQd}});
   EXPECT_EQ(c.names, (std::vector<std::string>{"q_x", "b"}));
   EXPECT_DOUBLE_EQ(c.q(0, 0), 3.0);
   EXPECT_DOUBLE_EQ(c.q(0, 1), 2.0);

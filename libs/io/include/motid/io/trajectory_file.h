@@ -35,8 +35,8 @@ enum class TrajectoryQuantity { kQ, kQd, kQdd, kTau };
 const char* ToString(TrajectoryQuantity quantity);
 
 /// Joint trajectories sampled at R times for N coordinates (the contents of a trajectory file;
-/// the continuous trajectories of libs/bspline are JointTrajectory). A quantity that is absent has zero
-/// columns; a present one has R x N values. NaN marks a missing sample.
+/// the continuous trajectories of libs/bspline are JointTrajectory). A quantity that is absent has
+/// zero columns; a present one has R x N values. NaN marks a missing sample.
 struct SampledTrajectory {
   std::vector<std::string> names;  ///< N coordinate names (e.g. "joint1", "hip_r[0]")
   VectorX time;                    ///< R sample times [s], strictly increasing
@@ -70,11 +70,11 @@ struct TrajectoryReadOptions {
 /// or repeated column, a quantity given for some coordinates only, a required quantity missing,
 /// time not strictly increasing, non-numeric cells.
 SampledTrajectory ReadTrajectory(const std::filesystem::path& path,
-                               const TrajectoryReadOptions& options = {});
+                                 const TrajectoryReadOptions& options = {});
 
 /// As above, from a stream; `name` is used in messages.
 SampledTrajectory ReadTrajectory(std::istream& in, std::string_view name,
-                               const TrajectoryReadOptions& options = {});
+                                 const TrajectoryReadOptions& options = {});
 
 /// Writes `trajectory` in the layout above, atomically.
 /// @throws motid::Error if it is inconsistent (CheckConsistent), a name holds a comma, quote,
